@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(formsim VERSION 0.1.0 DESCRIPTION "Multi-robot formation control under faults, on Box2D"
+        LANGUAGES CXX)
+
+# Options only here, all prefixed FORMSIM_. Tests, benchmarks and the command line are
+# built only when formsim is the top-level project, so embedding it costs nothing extra.
+option(FORMSIM_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(FORMSIM_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(FORMSIM_BUILD_APP "Build the formsim command" ${PROJECT_IS_TOP_LEVEL})
+option(FORMSIM_BUILD_RENDER "Build the OSMesa renderer" ON)
+option(FORMSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FORMSIM_QUIET_BOX2D_TIMERS
+       "Replace Box2D's profiling timers (gettimeofday per island) with no-ops" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+# Internal invariants are asserts that stay on in RelWithDebInfo.
+string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+
+if(FORMSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(box2d 2.4 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(Threads REQUIRED)
+
+include(GNUInstallDirs)
+
+add_subdirectory(engine)
+add_subdirectory(faults)
+add_subdirectory(scenarios)
+if(FORMSIM_BUILD_RENDER)
+  add_subdirectory(render)
+endif()
+if(FORMSIM_BUILD_APP)
+  add_subdirectory(app)
+endif()
+if(FORMSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FORMSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,30 @@
+# formsim::engine — the scheme and the physics. Box2D, Eigen and the standard library
+# only: no GL, no file formats, no I/O.
+add_library(formsim_engine STATIC
+  src/angle.cpp
+  src/formation_state.cpp
+  src/random.cpp
+  src/graph.cpp
+  src/trajectory.cpp
+  src/robot_type.cpp
+  src/simulation_def.cpp
+  src/metrics.cpp
+  src/estimator.cpp
+  src/controller.cpp
+  src/feedback_linearisation.cpp
+  src/drive_train.cpp
+  src/odometry.cpp
+  src/communication.cpp
+  src/physics_world.cpp
+  src/simulation.cpp
+)
+if(FORMSIM_QUIET_BOX2D_TIMERS)
+  target_sources(formsim_engine PRIVATE src/quiet_box2d_timers.cpp)
+  target_compile_definitions(formsim_engine PRIVATE FORMSIM_QUIET_BOX2D_TIMERS=1)
+endif()
+add_library(formsim::engine ALIAS formsim_engine)
+set_target_properties(formsim_engine PROPERTIES EXPORT_NAME engine POSITION_INDEPENDENT_CODE ON)
+target_include_directories(formsim_engine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(formsim_engine PUBLIC box2d::box2d Eigen3::Eigen)

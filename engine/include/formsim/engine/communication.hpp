@@ -1,0 +1,68 @@
+#pragma once
+// The communication layer: each robot's outbox, a short history of sent messages for
+// delayed delivery, and each link's inbox. Delivery happens once per controller sample,
+// link by link, as the seams allow; the estimator and the controller only read inboxes.
+
+#include <formsim/engine/formation_state.hpp>
+#include <formsim/engine/graph.hpp>
+#include <formsim/engine/seams.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace formsim::engine {
+
+/// What robot j sends at the end of sample k-1: (xi_j[k], xidot_j[k-1], e_j[k-1]).
+struct RobotMessage {
+  FormationState xi = FormationState::Zero();
+  FormationState xidot = FormationState::Zero();
+  Vec2 trackingError{0.0, 0.0};
+  std::int64_t sentAt = -1;  ///< sample k-1 it was sent after; -1: the initial message
+};
+
+/// The last message a link delivered, and whether it arrived at this sample.
+struct Inbox {
+  RobotMessage message;
+  bool fresh = false;
+};
+
+class CommunicationLayer {
+ public:
+  CommunicationLayer() = default;
+  /// `initial` is each robot's message before sample 0 (its initial estimate, zero rate).
+  CommunicationLayer(const Digraph& estimation, const Digraph& control,
+                     std::vector<RobotMessage> initial, int history);
+
+  /// Stores every robot's message sent at the end of `sample`.
+  void send(std::int64_t sample, std::span<const RobotMessage> outboxes);
+  /// Delivers, on every link, the message its delay selects, at the start of `sample`.
+  /// A link delivers nothing while it is down or lost, or while its sender is silent.
+  void deliver(std::int64_t sample, const Seams& seams);
+
+  /// Inboxes of robot i's in-edges, in Digraph::inEdges(i) order.
+  std::span<const Inbox> estimationInboxes(int robot) const;
+  std::span<const Inbox> controlInboxes(int robot) const;
+  /// Index of robot i's first in-edge in the graph's edge list (and so in the seams).
+  int estimationEdgeBegin(int robot) const { return estimation_.begin[robot]; }
+  int controlEdgeBegin(int robot) const { return control_.begin[robot]; }
+
+ private:
+  struct LinkTable {
+    std::vector<int> begin;   // per robot, then one past the end
+    std::vector<int> sender;  // per edge
+    std::vector<Inbox> inbox; // per edge
+  };
+  const RobotMessage& sentMessage(int robot, std::int64_t stamp) const;
+  void deliverTable(std::int64_t sample, LinkTable& table, std::span<const LinkSeam> links,
+                    const Seams& seams);
+  static LinkTable makeTable(const Digraph& graph, const std::vector<RobotMessage>& initial);
+
+  LinkTable estimation_;
+  LinkTable control_;
+  std::vector<RobotMessage> initial_;
+  std::vector<std::vector<RobotMessage>> history_;  // [stamp % history][robot]
+  std::int64_t lastSent_ = -1;
+};
+
+}  // namespace formsim::engine

@@ -1,0 +1,25 @@
+#pragma once
+// The formation state xi = (x, y, theta): the pose of the virtual coordinate frame that
+// the whole team keeps its formation in (SPEC section 1).
+
+#include <Eigen/Core>
+
+namespace formsim::engine {
+
+/// (x m, y m, theta rad). A plain Eigen vector so that the consensus sums read like the paper.
+using FormationState = Eigen::Vector3d;
+using Vec2 = Eigen::Vector2d;
+
+/// a - b with the theta component wrapped to (-pi, pi].
+FormationState stateDifference(const FormationState& a, const FormationState& b);
+
+/// The state with its theta component wrapped.
+FormationState wrapState(const FormationState& state);
+
+/// Rotation of the plane by `angle` rad.
+Eigen::Matrix2d rotation(double angle);
+
+/// S = [[0,-1],[1,0]]: rotation by +pi/2, so that d/dt R(theta) = thetadot * S R(theta).
+Vec2 perpendicular(const Vec2& v);
+
+}  // namespace formsim::engine

@@ -1,0 +1,63 @@
+#pragma once
+// What the simulation reports after each controller sample: per-robot and team values,
+// and events. Plain data, read by the output writers and the renderer.
+
+#include <formsim/engine/formation_state.hpp>
+#include <formsim/engine/metrics.hpp>
+#include <formsim/engine/simulation_def.hpp>
+#include <formsim/engine/trajectory.hpp>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace formsim::engine {
+
+struct RobotRecord {
+  int id = 0;
+  Role role = Role::kSimple;
+  bool alive = true;     ///< in the team: present and not lost
+  bool isolated = false; ///< a follower with no usable estimation neighbour this sample
+  Eigen::Vector3d pose{0.0, 0.0, 0.0};      ///< true axle centre x, y (m) and heading (rad)
+  Vec2 handPoint{0.0, 0.0};                 ///< m, true hand point r_i
+  Eigen::Vector3d odometryPose{0.0, 0.0, 0.0};  ///< the pose the controller believes
+  Vec2 odometryHandPoint{0.0, 0.0};         ///< m, the hand point the controller uses
+  FormationState estimate = FormationState::Zero();  ///< xi_i
+  FormationState estimateRate = FormationState::Zero();  ///< xidot_i
+  Vec2 desiredPoint{0.0, 0.0};              ///< m, r_i^d from the robot's own estimate
+  Vec2 trueDesiredPoint{0.0, 0.0};          ///< m, the slot computed from the true xi_d
+  Vec2 command{0.0, 0.0};                   ///< m/s, u_i
+  double estimationError = 0.0;             ///< m
+  double estimationErrorRad = 0.0;          ///< rad, signed wrap(theta_d - theta_i)
+  double trackingError = 0.0;               ///< m
+  std::array<double, 2> wheelSpeed{0.0, 0.0};  ///< m/s at the tyre, left and right
+  std::array<double, 2> wheelSlip{0.0, 0.0};   ///< m/s, tyre speed minus ground speed
+};
+
+struct SampleRecord {
+  std::int64_t sample = 0;
+  double t = 0.0;  ///< s
+  ReferenceSample reference;
+  TeamSample team;
+  std::vector<RobotRecord> robots;  ///< in SimulationDef::robots order
+};
+
+enum class EventKind {
+  kTopology,   ///< the effective graphs changed; carries the spanning-tree verdict
+  kIsolated,   ///< robots became isolated (no usable estimation neighbour)
+  kReconnected,///< robots stopped being isolated
+};
+
+struct SimEvent {
+  std::int64_t sample = 0;
+  double t = 0.0;
+  EventKind kind = EventKind::kTopology;
+  bool spanningTree = true;        ///< kTopology: the verdict on the estimation graph
+  std::vector<int> robotIds;       ///< kTopology: cut-off robots; otherwise: the robots concerned
+  std::vector<int> leaderIds;      ///< kTopology: the leaders now
+  int estimationEdges = 0;         ///< kTopology: usable edges now
+  int controlEdges = 0;
+};
+
+}  // namespace formsim::engine

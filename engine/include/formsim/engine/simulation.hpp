@@ -1,0 +1,76 @@
+#pragma once
+// A running simulation: the mutable state of a SimulationDef, and the step that
+// advances it by one controller sample. The order of the phases is written once, in
+// Simulation::advance().
+
+#include <formsim/engine/records.hpp>
+#include <formsim/engine/seams.hpp>
+#include <formsim/engine/simulation_def.hpp>
+#include <formsim/engine/snapshot.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace formsim::engine {
+
+class Simulation;
+
+/// Called at the start of every controller sample, before anything else: the place where
+/// a fault scheduler changes the seams and the leader set.
+class SampleHook {
+ public:
+  virtual ~SampleHook() = default;
+  virtual void beforeSample(Simulation& sim) = 0;
+};
+
+class Simulation {
+ public:
+  /// `def` must pass validate(); the constructor asserts it.
+  explicit Simulation(SimulationDef def);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// One controller sample: T / h physics steps. Returns false once the duration is over.
+  bool advance(SampleHook* hook = nullptr);
+  /// Runs to the end of the duration.
+  void run(SampleHook* hook = nullptr);
+
+  const SimulationDef& def() const;
+  std::int64_t sample() const;      ///< controller samples done
+  std::int64_t step() const;        ///< physics steps done
+  double time() const;              ///< s, = step() * h
+  bool finished() const;
+
+  /// The record of the last sample (its metrics are at time sample * T before the steps).
+  const SampleRecord& lastRecord() const;
+  /// Events since the last call, oldest first.
+  std::vector<SimEvent> takeEvents();
+  /// Run summaries: team and per robot.
+  MetricSummary teamSummary(Metric metric) const;
+  MetricSummary robotSummary(int robotIndex, Metric metric) const;
+
+  /// What faults may change. Set seams().topologyChanged after a structural change.
+  Seams& seams();
+  const Seams& seams() const;
+  Role role(int robotIndex) const;
+  void setRole(int robotIndex, Role role);
+  /// Moves the leaders' reference (the interactive window drags it); the trajectory's
+  /// sample at the current time is replaced by this state and a zero rate.
+  void overrideReference(const std::optional<ReferenceSample>& reference);
+
+  /// The current estimation and control graphs with seams applied.
+  Digraph effectiveEstimationGraph() const;
+  Digraph effectiveControlGraph() const;
+  LeaderReachability leaderReachability() const;
+
+  void fillSnapshot(WorldSnapshot& snapshot) const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace formsim::engine

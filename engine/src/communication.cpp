@@ -1,0 +1,85 @@
+#include <formsim/engine/communication.hpp>
+
+#include <cassert>
+
+namespace formsim::engine {
+
+CommunicationLayer::LinkTable CommunicationLayer::makeTable(const Digraph& graph,
+                                                            const std::vector<RobotMessage>& initial) {
+  LinkTable table;
+  const int n = graph.nodeCount();
+  table.begin.reserve(static_cast<std::size_t>(n) + 1);
+  for (int i = 0; i < n; ++i) {
+    table.begin.push_back(static_cast<int>(table.sender.size()));
+    for (const Edge& e : graph.inEdges(i)) {
+      table.sender.push_back(e.from);
+      // Before sample 0 every robot holds its neighbours' initial estimates, zero rate.
+      table.inbox.push_back(Inbox{initial[e.from], false});
+    }
+  }
+  table.begin.push_back(static_cast<int>(table.sender.size()));
+  return table;
+}
+
+CommunicationLayer::CommunicationLayer(const Digraph& estimation, const Digraph& control,
+                                       std::vector<RobotMessage> initial, int history)
+    : estimation_(makeTable(estimation, initial)),
+      control_(makeTable(control, initial)),
+      initial_(std::move(initial)),
+      history_(static_cast<std::size_t>(history), initial_) {
+  assert(history >= 1);
+}
+
+void CommunicationLayer::send(std::int64_t sample, std::span<const RobotMessage> outboxes) {
+  auto& slot = history_[static_cast<std::size_t>(sample % static_cast<std::int64_t>(history_.size()))];
+  for (std::size_t i = 0; i < outboxes.size(); ++i) {
+    slot[i] = outboxes[i];
+    slot[i].sentAt = sample;
+  }
+  lastSent_ = sample;
+}
+
+const RobotMessage& CommunicationLayer::sentMessage(int robot, std::int64_t stamp) const {
+  if (stamp < 0) return initial_[robot];
+  return history_[static_cast<std::size_t>(stamp % static_cast<std::int64_t>(history_.size()))][robot];
+}
+
+void CommunicationLayer::deliverTable(std::int64_t sample, LinkTable& table,
+                                      std::span<const LinkSeam> links, const Seams& seams) {
+  const std::int64_t oldestKept = lastSent_ - static_cast<std::int64_t>(history_.size()) + 1;
+  for (std::size_t e = 0; e < table.inbox.size(); ++e) {
+    Inbox& inbox = table.inbox[e];
+    inbox.fresh = false;
+    const LinkSeam& link = links[e];
+    const int sender = table.sender[e];
+    if (!link.up || link.lostNow || !seams.robots[sender].sends) continue;
+    // A message sent after sample k-1 arrives at sample k, delaySamples later with a delay.
+    const std::int64_t stamp = sample - 1 - link.delaySamples;
+    if (stamp >= 0 && stamp < oldestKept) continue;  // older than the history holds
+    const RobotMessage& message = sentMessage(sender, stamp < 0 ? -1 : stamp);
+    // Messages are not reordered: one older than what the link already gave is dropped,
+    // unless the fault allows reordering.
+    if (message.sentAt <= inbox.message.sentAt && !link.reorder && sample > 0) continue;
+    inbox.message = message;
+    inbox.fresh = true;
+  }
+}
+
+void CommunicationLayer::deliver(std::int64_t sample, const Seams& seams) {
+  deliverTable(sample, estimation_, seams.estimationLinks, seams);
+  deliverTable(sample, control_, seams.controlLinks, seams);
+}
+
+std::span<const Inbox> CommunicationLayer::estimationInboxes(int robot) const {
+  const auto begin = static_cast<std::size_t>(estimation_.begin[robot]);
+  const auto end = static_cast<std::size_t>(estimation_.begin[robot + 1]);
+  return std::span<const Inbox>(estimation_.inbox).subspan(begin, end - begin);
+}
+
+std::span<const Inbox> CommunicationLayer::controlInboxes(int robot) const {
+  const auto begin = static_cast<std::size_t>(control_.begin[robot]);
+  const auto end = static_cast<std::size_t>(control_.begin[robot + 1]);
+  return std::span<const Inbox>(control_.inbox).subspan(begin, end - begin);
+}
+
+}  // namespace formsim::engine

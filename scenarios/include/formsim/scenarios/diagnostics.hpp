@@ -1,0 +1,30 @@
+#pragma once
+// Problems found in a scenario, each pinned to where it is in the source, so that a person
+// can go to the line and fix it.
+
+#include <string>
+#include <vector>
+
+namespace formsim::scenarios {
+
+struct SourceLocation {
+  std::string file;  ///< path as given, or "--set" for a command-line override
+  int line = 0;      ///< 1-based; 0 when unknown
+  int column = 0;    ///< 1-based; 0 when unknown
+};
+
+enum class Severity { kError, kWarning };
+
+struct Diagnostic {
+  Severity severity = Severity::kError;
+  SourceLocation where;
+  std::string keyPath;  ///< e.g. "estimation.graph.edges[2]"
+  std::string message;  ///< what is wrong and what was expected
+
+  /// "file:line:column: error: key.path: message"
+  std::string format() const;
+};
+
+bool hasErrors(const std::vector<Diagnostic>& diagnostics);
+
+}  // namespace formsim::scenarios

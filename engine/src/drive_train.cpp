@@ -6,9 +6,7 @@
 namespace formsim::engine {
 
 namespace {
-constexpr int kIterations = 4;  // sequential-impulse sweeps; 4 settle two coupled wheels
-
-double crossZ(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+constexpr int kIterations = 4;  // sequential-impulse sweeps: 4 settle the two coupled wheels
 
 // Adds `delta` to an accumulated impulse clamped to [-limit, limit]; returns what was applied.
 double clampAccumulate(double& accumulated, double delta, double limit) {
@@ -35,92 +33,91 @@ DriveTrainParams makeDriveTrainParams(const RobotTypeDef& type, double floorFric
   p.rollingLimit = type.rollingResistance * normalLoad * p.wheelRadius;
   p.torqueLimit = type.motorTorque;
   p.servoBlend = type.motorTimeConstant > 0 ? std::min(1.0, physicsStep / type.motorTimeConstant) : 1.0;
+  // Wheel k at (axleOffset, side) in the chassis frame: a push along the tyre turns the
+  // chassis with arm `side`, one across it with arm `axleOffset`.
+  const double wheelTerm = p.wheelRadius * p.wheelRadius * p.invWheelInertia;
+  for (int k = 0; k < 2; ++k) {
+    const double side = k == 0 ? p.halfBase : -p.halfBase;
+    p.lockedRollingMass[k] = 1.0 / (p.invMass + side * side * p.invInertia);
+    p.rollingMass[k] = 1.0 / (wheelTerm + p.invMass + side * side * p.invInertia);
+    p.sidewaysMass[k] = 1.0 / (p.invMass + p.axleOffset * p.axleOffset * p.invInertia);
+  }
   return p;
 }
 
 DriveResult solveDriveTrain(const DriveTrainParams& params, double cosHeading, double sinHeading,
                             const ChassisVelocity& chassis, std::array<WheelState, 2>& wheels,
                             const WheelDrive& drive, double physicsStep) {
-  const Vec2 forward{cosHeading, sinHeading};
-  const Vec2 lateral{-sinHeading, cosHeading};
+  // Everything is solved in the chassis frame (x forward, y to the left), where the
+  // contact points are fixed: wheel k sits at (axleOffset, side_k).
   const double radius = params.wheelRadius;
   const double h = physicsStep;
-
-  struct Contact {
-    Vec2 arm;            // from the centre of mass to the contact point
-    double longMass;     // effective mass of the tyre's rolling direction
-    double latMass;      // effective mass across it
-    double target;       // rad/s the servo aims for this step
-    double motorLimit;   // N m s
-    double motor = 0.0, rolling = 0.0, longitudinal = 0.0, sideways = 0.0;  // accumulated
-  };
-  std::array<Contact, 2> contacts;
-  DriveResult result;
-  Vec2 v = chassis.linear;
+  double vx = cosHeading * chassis.linear.x() + sinHeading * chassis.linear.y();
+  double vy = -sinHeading * chassis.linear.x() + cosHeading * chassis.linear.y();
   double w = chassis.angular;
+  const double vx0 = vx, vy0 = vy, w0 = w;
+  const double a = params.axleOffset;
+  const std::array<double, 2> side{params.halfBase, -params.halfBase};
+
+  DriveResult result;
+  std::array<double, 2> target, motorLimit, motor{0.0, 0.0}, rolling{0.0, 0.0};
+  std::array<double, 2> longitudinal{0.0, 0.0}, sideways{0.0, 0.0};
   for (int k = 0; k < 2; ++k) {
-    // Left wheel on the chassis' +y side, right on -y.
-    const double side = k == 0 ? params.halfBase : -params.halfBase;
-    Contact& c = contacts[k];
-    c.arm = params.axleOffset * forward + side * lateral;
-    const double rf = crossZ(c.arm, forward);
-    const double rn = crossZ(c.arm, lateral);
-    const double wheelTerm = drive.locked[k] ? 0.0 : radius * radius * params.invWheelInertia;
-    c.longMass = 1.0 / (wheelTerm + params.invMass + rf * rf * params.invInertia);
-    c.latMass = 1.0 / (params.invMass + rn * rn * params.invInertia);
+    WheelState& wheel = wheels[k];
     if (drive.locked[k]) {
-      wheels[k].spin = 0.0;
-      wheels[k].servoTarget = 0.0;
+      wheel.spin = 0.0;
+      wheel.servoTarget = 0.0;
     }
-    const double command = drive.gain[k] * drive.setPoint[k] / radius;
     // The speed servo follows its set point with a first-order response and, like a real
     // motor controller with integral action, holds that speed against any load the
     // torque limit allows.
-    wheels[k].servoTarget += (command - wheels[k].servoTarget) * params.servoBlend;
-    c.target = drive.locked[k] ? 0.0 : wheels[k].servoTarget;
-    c.motorLimit = params.torqueLimit * drive.gain[k] * h;
-    const Vec2 contactVelocity = v + w * Vec2(-c.arm.y(), c.arm.x());
-    result.slip[k] = wheels[k].spin * radius - forward.dot(contactVelocity);
+    const double command = drive.gain[k] * drive.setPoint[k] / radius;
+    wheel.servoTarget += (command - wheel.servoTarget) * params.servoBlend;
+    target[k] = drive.locked[k] ? 0.0 : wheel.servoTarget;
+    motorLimit[k] = params.torqueLimit * drive.gain[k] * h;
+    result.slip[k] = wheel.spin * radius - (vx - w * side[k]);
   }
 
   const double gripLimit = params.gripLimit * h;
+  const double gripLimit2 = gripLimit * gripLimit;
   const double rollingLimit = params.rollingLimit * h;
+  const double wheelInertia = 1.0 / params.invWheelInertia;
   for (int iteration = 0; iteration < kIterations; ++iteration) {
     for (int k = 0; k < 2; ++k) {
-      Contact& c = contacts[k];
       double& spin = wheels[k].spin;
-      if (!drive.locked[k]) {
+      const bool locked = drive.locked[k];
+      if (!locked) {
         // Motor: drive the wheel to its target speed within the torque limit; then
         // rolling resistance, a bounded torque against the wheel's turning.
-        spin += params.invWheelInertia *
-                clampAccumulate(c.motor, -(spin - c.target) / params.invWheelInertia, c.motorLimit);
-        spin += params.invWheelInertia *
-                clampAccumulate(c.rolling, -spin / params.invWheelInertia, rollingLimit);
+        spin += params.invWheelInertia * clampAccumulate(motor[k], (target[k] - spin) * wheelInertia, motorLimit[k]);
+        spin += params.invWheelInertia * clampAccumulate(rolling[k], -spin * wheelInertia, rollingLimit);
       }
       // Tyre: remove the rolling slip and the sideways sliding, within the friction circle.
-      const Vec2 contactVelocity = v + w * Vec2(-c.arm.y(), c.arm.x());
-      const double rollingSlip = spin * radius - forward.dot(contactVelocity);
-      const double sideways = lateral.dot(contactVelocity);
-      double nextLong = c.longitudinal + rollingSlip * c.longMass;
-      double nextSide = c.sideways - sideways * c.latMass;
-      const double magnitude = std::hypot(nextLong, nextSide);
-      if (magnitude > gripLimit) {
-        nextLong *= gripLimit / magnitude;
-        nextSide *= gripLimit / magnitude;
+      const double contactX = vx - w * side[k];
+      const double contactY = vy + w * a;
+      const double rollingMass = locked ? params.lockedRollingMass[k] : params.rollingMass[k];
+      double nextLong = longitudinal[k] + (spin * radius - contactX) * rollingMass;
+      double nextSide = sideways[k] - contactY * params.sidewaysMass[k];
+      const double magnitude2 = nextLong * nextLong + nextSide * nextSide;
+      if (magnitude2 > gripLimit2) {
+        const double scale = gripLimit / std::sqrt(magnitude2);
+        nextLong *= scale;
+        nextSide *= scale;
       }
-      const double dLong = nextLong - c.longitudinal;
-      const double dSide = nextSide - c.sideways;
-      c.longitudinal = nextLong;
-      c.sideways = nextSide;
-      const Vec2 impulse = dLong * forward + dSide * lateral;
-      v += params.invMass * impulse;
-      w += params.invInertia * crossZ(c.arm, impulse);
-      if (!drive.locked[k]) spin -= radius * dLong * params.invWheelInertia;
+      const double dLong = nextLong - longitudinal[k];
+      const double dSide = nextSide - sideways[k];
+      longitudinal[k] = nextLong;
+      sideways[k] = nextSide;
+      vx += params.invMass * dLong;
+      vy += params.invMass * dSide;
+      w += params.invInertia * (a * dSide - side[k] * dLong);
+      if (!locked) spin -= radius * dLong * params.invWheelInertia;
     }
   }
   for (auto& wheel : wheels) wheel.angle += wheel.spin * h;
-  result.linearImpulse = (v - chassis.linear) / params.invMass;
-  result.angularImpulse = (w - chassis.angular) / params.invInertia;
+  const double dvx = vx - vx0, dvy = vy - vy0;
+  result.linearImpulse = Vec2(cosHeading * dvx - sinHeading * dvy, sinHeading * dvx + cosHeading * dvy) / params.invMass;
+  result.angularImpulse = (w - w0) / params.invInertia;
   return result;
 }
 

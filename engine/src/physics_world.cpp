@@ -48,6 +48,10 @@ PhysicsWorld::PhysicsWorld(const WorldDef& def)
 
 PhysicsWorld::~PhysicsWorld() = default;
 
+#if !FORMSIM_QUIET_BOX2D_TIMERS
+void PhysicsWorld::setBox2DProfiling(bool) {}  // stock Box2D always times its steps
+#endif
+
 void PhysicsWorld::addStaticBox(double cx, double cy, double halfX, double halfY, double angle) {
   b2PolygonShape box;
   box.SetAsBox(static_cast<float>(halfX), static_cast<float>(halfY),

@@ -24,6 +24,11 @@ struct DriveTrainParams {
   double rollingLimit = 0.0;     ///< N m, rolling-resistance torque per wheel
   double torqueLimit = 0.0;      ///< N m per wheel
   double servoBlend = 1.0;       ///< per step, how far the servo's target moves to the set point
+  // Effective masses of each tyre's constraints. They do not depend on the heading, since
+  // the contact points turn with the chassis: derived once here, not every step.
+  std::array<double, 2> rollingMass{0.0, 0.0};        ///< kg, along the tyre, wheel free
+  std::array<double, 2> lockedRollingMass{0.0, 0.0};  ///< kg, along the tyre, wheel locked
+  std::array<double, 2> sidewaysMass{0.0, 0.0};       ///< kg, across the tyre
 };
 
 DriveTrainParams makeDriveTrainParams(const RobotTypeDef& type, double floorFriction,

@@ -25,6 +25,10 @@ class PhysicsWorld {
   void step(double physicsStep);
   b2World& world() { return *world_; }
 
+  /// Box2D's own profiling timers (b2World::GetProfile) on or off; off by default when
+  /// built with FORMSIM_QUIET_BOX2D_TIMERS, since they cost more than the rest of a step.
+  static void setBox2DProfiling(bool on);
+
   static constexpr int kVelocityIterations = 8;
   static constexpr int kPositionIterations = 3;
 

@@ -1,0 +1,21 @@
+#pragma once
+// What every command shares: loading a scenario and reporting its diagnostics.
+
+#include <formsim/scenarios/loader.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace formsim::app {
+
+/// Loads `path` with `overrides`, prints every diagnostic to stderr, and returns the
+/// scenario only when there is no error. `warnings` receives the warnings' text.
+std::optional<scenarios::ScenarioDef> loadAndReport(const std::string& path,
+                                                    const std::vector<std::string>& overrides,
+                                                    std::vector<std::string>* warnings = nullptr);
+
+/// "0.012" -> "0.012 s" style numbers for tables.
+std::string formatMetres(double value);
+
+}  // namespace formsim::app

@@ -1,0 +1,131 @@
+// formsim graph: the scenario's estimation and control graphs, the spanning-tree verdict,
+// and the Laplacian spectrum; or the graphs in Graphviz DOT.
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <complex>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace formsim::app {
+
+namespace {
+
+struct GraphArguments {
+  std::string scenario;
+  std::vector<std::string> overrides;
+  bool dot = false;
+};
+
+std::string formatComplex(const std::complex<double>& z) {
+  char buffer[64];
+  const double re = std::abs(z.real()) < 1e-12 ? 0.0 : z.real();
+  if (std::abs(z.imag()) < 1e-12) {
+    std::snprintf(buffer, sizeof buffer, "%.4g", re);
+  } else {
+    std::snprintf(buffer, sizeof buffer, "%.4g%+.4gi", re, z.imag());
+  }
+  return buffer;
+}
+
+void printEdges(const scenarios::ScenarioDef& s, const engine::Digraph& g, bool weights) {
+  int column = 0;
+  for (const engine::Edge& e : g.edges()) {
+    std::printf("%s%d->%d", column == 0 ? "    " : ", ", s.sim.robots[e.from].id, s.sim.robots[e.to].id);
+    if (weights) std::printf(" (k=%.3g)", e.weight);
+    if (++column == 8) {
+      std::printf("\n");
+      column = 0;
+    }
+  }
+  if (column != 0 || g.edgeCount() == 0) std::printf("%s\n", g.edgeCount() == 0 ? "    (none)" : "");
+}
+
+void printSpectrum(const char* label, const std::vector<std::complex<double>>& values) {
+  std::printf("  %s:", label);
+  const std::size_t shown = std::min<std::size_t>(values.size(), 12);
+  for (std::size_t i = 0; i < shown; ++i) std::printf(" %s", formatComplex(values[i]).c_str());
+  if (values.size() > shown) std::printf(" ... (%zu more)", values.size() - shown);
+  std::printf("\n");
+}
+
+int printReport(const scenarios::ScenarioDef& s) {
+  const engine::SimulationDef& def = s.sim;
+  const int n = static_cast<int>(def.robots.size());
+  std::vector<char> isLeader(static_cast<std::size_t>(n)), isActive(static_cast<std::size_t>(n));
+  std::printf("%s: %d robots; leaders:", s.name.c_str(), n);
+  for (int i = 0; i < n; ++i) {
+    isLeader[i] = def.robots[i].role == engine::Role::kLeader;
+    isActive[i] = def.robots[i].active;
+    if (isLeader[i]) std::printf(" %d", def.robots[i].id);
+  }
+  std::printf("\n\nestimation graph G_vc (j->i: i receives xi_j), %zu edges\n", def.estimationGraph.edgeCount());
+  printEdges(s, def.estimationGraph, false);
+  const engine::LeaderReachability reach = engine::checkLeaderSpanningTree(def.estimationGraph, isLeader, isActive);
+  if (reach.spanningTree) {
+    std::printf("  spanning tree from the leaders: yes (every estimate converges to xi_d)\n");
+  } else {
+    std::printf("  spanning tree from the leaders: NO; cut off from every leader:");
+    for (int i : reach.cutOff) std::printf(" %d", def.robots[i].id);
+    std::printf("\n");
+  }
+  printSpectrum("Laplacian eigenvalues", engine::laplacianSpectrum(def.estimationGraph));
+
+  std::printf("\ncontrol graph G (j->i: i receives e_j, weight k_ij), %zu edges\n", def.controlGraph.edgeCount());
+  printEdges(s, def.controlGraph, true);
+  printSpectrum("Laplacian eigenvalues", engine::laplacianSpectrum(def.controlGraph));
+  // The tracking errors obey edot = -(L + Gamma) e; its spectrum gives the decay rates.
+  Eigen::MatrixXd closedLoop = -engine::laplacian(def.controlGraph);
+  for (int i = 0; i < n; ++i) closedLoop(i, i) -= def.robots[i].alpha;
+  Eigen::EigenSolver<Eigen::MatrixXd> solver(closedLoop, false);
+  double slowest = -1e300;
+  for (Eigen::Index i = 0; i < solver.eigenvalues().size(); ++i) slowest = std::max(slowest, solver.eigenvalues()(i).real());
+  std::printf("  tracking error decay: slowest mode of -(L + Gamma) has real part %.4g 1/s (%s)\n", slowest,
+              slowest < 0 ? "stable" : "NOT stable");
+  return reach.spanningTree ? kExitOk : kExitFailure;
+}
+
+void printDot(const scenarios::ScenarioDef& s) {
+  const engine::SimulationDef& def = s.sim;
+  std::printf("digraph \"%s\" {\n  layout=neato; overlap=false; splines=true;\n", s.name.c_str());
+  std::printf("  node [shape=circle, style=filled, fontname=\"DejaVu Sans\"];\n");
+  for (const engine::RobotDef& r : def.robots) {
+    const char* colour = r.role == engine::Role::kLeader ? "#e4572e" : r.role == engine::Role::kIntelligent ? "#4c9be8" : "#9bc53d";
+    std::printf("  r%d [label=\"%d\", fillcolor=\"%s\"%s, pos=\"%.3f,%.3f\"];\n", r.id, r.id, colour,
+                r.role == engine::Role::kLeader ? ", shape=doublecircle" : "", r.offset.x() * 3, r.offset.y() * 3);
+  }
+  for (const engine::Edge& e : def.estimationGraph.edges())
+    std::printf("  r%d -> r%d [color=\"#333333\", tooltip=\"estimation\"];\n", def.robots[e.from].id, def.robots[e.to].id);
+  for (const engine::Edge& e : def.controlGraph.edges())
+    std::printf("  r%d -> r%d [color=\"#999999\", style=dashed, label=\"%.2g\", tooltip=\"control\"];\n",
+                def.robots[e.from].id, def.robots[e.to].id, e.weight);
+  std::printf("}\n");
+}
+
+}  // namespace
+
+CommandAction addGraphCommand(CLI::App& app) {
+  auto args = std::make_shared<GraphArguments>();
+  CLI::App* graph = app.add_subcommand("graph", "Show a scenario's graphs, spanning-tree verdict and spectra");
+  graph->footer("Exit code 1 when the estimation graph has no spanning tree from the leaders.\n"
+                "With --dot: solid edges = estimation graph, dashed = control graph; render with\n"
+                "  formsim graph case1.toml --dot | neato -Tpng > graphs.png");
+  graph->add_option("scenario", args->scenario, "Scenario TOML file")->required()->check(CLI::ExistingFile);
+  graph->add_option("--set", args->overrides, "Override a scenario value: key.path=value (repeatable)");
+  graph->add_flag("--dot", args->dot, "Print the graphs in Graphviz DOT instead");
+  return [args] {
+    auto scenario = loadAndReport(args->scenario, args->overrides);
+    if (!scenario) return kExitBadInput;
+    if (args->dot) {
+      printDot(*scenario);
+      return kExitOk;
+    }
+    return printReport(*scenario);
+  };
+}
+
+}  // namespace formsim::app

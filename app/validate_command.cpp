@@ -1,0 +1,39 @@
+// formsim validate: check scenario files without running them.
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+
+#include <iostream>
+#include <memory>
+
+namespace formsim::app {
+
+namespace {
+struct ValidateArguments {
+  std::vector<std::string> scenarios;
+  std::vector<std::string> overrides;
+};
+}  // namespace
+
+CommandAction addValidateCommand(CLI::App& app) {
+  auto args = std::make_shared<ValidateArguments>();
+  CLI::App* validate = app.add_subcommand("validate", "Check scenario files and report every problem");
+  validate->footer("Each problem is printed as file:line:column: error: key.path: message.\n"
+                   "Exit code 2 if any file has an error.");
+  validate->add_option("scenarios", args->scenarios, "Scenario TOML files")->required()->check(CLI::ExistingFile);
+  validate->add_option("--set", args->overrides, "Override a scenario value: key.path=value (repeatable)");
+  return [args] {
+    bool allValid = true;
+    for (const std::string& path : args->scenarios) {
+      auto scenario = loadAndReport(path, args->overrides);
+      if (scenario) {
+        std::cout << path << ": ok (" << scenario->sim.robots.size() << " robots, " << scenario->sim.duration
+                  << " s)\n";
+      }
+      allValid = allValid && scenario.has_value();
+    }
+    return allValid ? kExitOk : kExitBadInput;
+  };
+}
+
+}  // namespace formsim::app

@@ -1,0 +1,119 @@
+// formsim's full step against a bare Box2D step on the same bodies, for N robots.
+//
+// Both run in this one process on the same Box2D build (with the same b2Timer choice),
+// so the ratio is formsim's own overhead: communication, estimator, controller, drive
+// train, metrics. Run:  build/bench/formsim_step_bench --benchmark_repetitions=5
+// The table at the end gives the median time per robot-step and the ratio.
+#include "bench_scenes.hpp"
+
+#include <benchmark/benchmark.h>
+#include <box2d/box2d.h>
+#include <formsim/engine/physics_world.hpp>
+#include <formsim/engine/simulation.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+
+namespace {
+
+using namespace formsim;
+
+// Bare Box2D: the same chassis bodies, pushed by a constant impulse each step (as a
+// driving robot is), no controller, no tyres.
+void bareBox2D(benchmark::State& state, bool stockTimers) {
+  engine::PhysicsWorld::setBox2DProfiling(stockTimers);
+  const int n = static_cast<int>(state.range(0));
+  const engine::SimulationDef def = bench::sparseTeam(n);
+  engine::PhysicsWorld world(def.world);
+  std::vector<b2Body*> bodies;
+  for (const engine::RobotDef& r : def.robots) bodies.push_back(world.addRobot(r.type, r.startPose));
+  const double h = def.physicsStep;
+  for (auto _ : state) {
+    for (int s = 0; s < def.stepsPerSample; ++s) {
+      for (b2Body* body : bodies) {
+        body->ApplyLinearImpulseToCenter(b2Vec2(0.0005f, 0.0f), true);
+        body->ApplyAngularImpulse(0.00001f, true);
+      }
+      world.step(h);
+    }
+  }
+  state.counters["robot_steps"] = benchmark::Counter(static_cast<double>(n) * def.stepsPerSample,
+                                                    benchmark::Counter::kIsIterationInvariantRate);
+  engine::PhysicsWorld::setBox2DProfiling(false);
+}
+
+// As Box2D ships: its profiling timers on (gettimeofday per island per step).
+void BM_BareBox2DStock(benchmark::State& state) { bareBox2D(state, true); }
+// With the same quiet timers formsim uses.
+void BM_BareBox2D(benchmark::State& state) { bareBox2D(state, false); }
+
+// formsim: one controller sample (stepsPerSample physics steps) of the whole stack.
+void BM_FormsimStep(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  engine::SimulationDef def = bench::sparseTeam(n);
+  def.duration = 1e6;  // never finishes inside the benchmark
+  engine::Simulation sim(def);
+  for (int i = 0; i < 20; ++i) sim.advance();  // past the start-up transient
+  for (auto _ : state) sim.advance();
+  state.counters["robot_steps"] = benchmark::Counter(static_cast<double>(n) * def.stepsPerSample,
+                                                    benchmark::Counter::kIsIterationInvariantRate);
+}
+
+BENCHMARK(BM_BareBox2DStock)->Arg(4)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BareBox2D)->Arg(4)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FormsimStep)->Arg(4)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+// Keeps the median of each benchmark's repetitions (or its single run) for the table.
+class MedianCollector : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> nsPerIteration;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+      if (median || run.run_type == Run::RT_Iteration) {
+        const std::string key = run.run_name.function_name + "/" + run.run_name.args;
+        if (median || !nsPerIteration.count(key)) {
+          nsPerIteration[key] = run.GetAdjustedRealTime() * 1e3;  // reported in us
+        }
+      }
+    }
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string csvPath = "step_bench.csv";
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--csv=", 0) == 0) csvPath = arg.substr(6);
+  }
+  benchmark::Initialize(&argc, argv);
+  MedianCollector reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::ofstream csv(csvPath);
+  csv << "robots,stock_box2d_ns,bare_box2d_ns,formsim_ns,ratio_to_stock,ratio_to_bare,formsim_realtime_factor\n";
+  std::printf("\nns per robot-step (medians)\n%8s %12s %12s %10s %15s %14s %12s\n", "robots", "stock Box2D",
+              "bare Box2D", "formsim", "formsim/stock", "formsim/bare", "x real time");
+  for (int n : {4, 100, 1000, 10000}) {
+    const std::string arg = std::to_string(n);
+    auto& times = reporter.nsPerIteration;
+    if (!times.count("BM_BareBox2D/" + arg) || !times.count("BM_FormsimStep/" + arg) ||
+        !times.count("BM_BareBox2DStock/" + arg))
+      continue;
+    const double steps = 5.0 * n;  // robot-steps per iteration: stepsPerSample * n
+    const double stock = times["BM_BareBox2DStock/" + arg] / steps;
+    const double bare = times["BM_BareBox2D/" + arg] / steps;
+    const double full = reporter.nsPerIteration["BM_FormsimStep/" + arg] / steps;
+    const double realtime = 0.05 / (full * steps * 1e-9);  // one iteration simulates 0.05 s
+    std::printf("%8d %12.1f %12.1f %10.1f %15.3f %14.3f %12.2f\n", n, stock, bare, full, full / stock,
+                full / bare, realtime);
+    csv << n << "," << stock << "," << bare << "," << full << "," << full / stock << "," << full / bare << ","
+        << realtime << "\n";
+  }
+  std::printf("stock: Box2D's profiling timers on; bare: off, as in formsim. CSV in %s\n", csvPath.c_str());
+  return 0;
+}

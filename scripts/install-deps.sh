@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the Debian packages formsim needs, only those that are missing.
+# Idempotent and silent when everything is already there.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libbox2d-dev libeigen3-dev libtomlplusplus-dev
+  libgtest-dev libbenchmark-dev
+  libcli11-dev nlohmann-json3-dev
+  libosmesa6-dev libfreetype-dev fonts-dejavu-core libpng-dev ffmpeg
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "formsim: installing ${missing[*]}" >&2
+sudo=""
+[ "$(id -u)" -ne 0 ] && sudo="sudo"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -4,6 +4,8 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
+#include <formsim/engine/estimator_stability.hpp>
+
 #include <Eigen/Eigenvalues>
 
 #include <complex>
@@ -74,6 +76,16 @@ int printReport(const scenarios::ScenarioDef& s) {
     std::printf("\n");
   }
   printSpectrum("Laplacian eigenvalues", engine::laplacianSpectrum(def.estimationGraph));
+  std::vector<engine::Role> roles;
+  for (const engine::RobotDef& r : def.robots) roles.push_back(r.role);
+  if (const auto radius = engine::estimatorSpectralRadius(def.estimationGraph, roles, def.gamma,
+                                                          def.controllerPeriod(), def.isolated)) {
+    std::printf("  sampled estimator (gamma T = %.3g): spectral radius %.6f, %s\n", def.gamma * def.controllerPeriod(),
+                *radius,
+                *radius < 1.0 - 1e-9 ? "converges" : *radius <= 1.0 + 1e-9 ? "marginal: errors do not decay" : "DIVERGES");
+  } else {
+    std::printf("  sampled estimator: stability not checked above %d robots\n", engine::kMaxStabilityCheckRobots);
+  }
 
   std::printf("\ncontrol graph G (j->i: i receives e_j, weight k_ij), %zu edges\n", def.controlGraph.edgeCount());
   printEdges(s, def.controlGraph, true);

@@ -10,6 +10,7 @@ add_library(formsim_engine STATIC
   src/simulation_def.cpp
   src/metrics.cpp
   src/estimator.cpp
+  src/estimator_stability.cpp
   src/controller.cpp
   src/feedback_linearisation.cpp
   src/drive_train.cpp

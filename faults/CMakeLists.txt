@@ -1,4 +1,13 @@
-# formsim::faults — fault models as data, and the scheduler that applies them at the seams.
-add_library(formsim_faults INTERFACE)
+# formsim::faults — fault models as data, the scheduler that applies them at the seams,
+# and the recovery metrics around each fault.
+add_library(formsim_faults STATIC
+  src/fault_def.cpp
+  src/scheduler.cpp
+  src/recovery.cpp
+)
 add_library(formsim::faults ALIAS formsim_faults)
-target_link_libraries(formsim_faults INTERFACE formsim_engine)
+set_target_properties(formsim_faults PROPERTIES EXPORT_NAME faults POSITION_INDEPENDENT_CODE ON)
+target_include_directories(formsim_faults PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(formsim_faults PUBLIC formsim_engine)

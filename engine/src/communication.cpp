@@ -52,7 +52,8 @@ void CommunicationLayer::deliverTable(std::int64_t sample, LinkTable& table,
     inbox.fresh = false;
     const LinkSeam& link = links[e];
     const int sender = table.sender[e];
-    if (!link.up || link.lostNow || !seams.robots[sender].sends) continue;
+    const RobotSeam& from = seams.robots[sender];
+    if (!link.up || link.lostNow || !from.sends || !from.present) continue;
     // A message sent after sample k-1 arrives at sample k, delaySamples later with a delay.
     const std::int64_t stamp = sample - 1 - link.delaySamples;
     if (stamp >= 0 && stamp < oldestKept) continue;  // older than the history holds

@@ -87,10 +87,11 @@ DriveResult solveDriveTrain(const DriveTrainParams& params, double cosHeading, d
       double& spin = wheels[k].spin;
       const bool locked = drive.locked[k];
       if (!locked) {
-        // Motor: drive the wheel to its target speed within the torque limit; then
-        // rolling resistance, a bounded torque against the wheel's turning.
-        spin += params.invWheelInertia * clampAccumulate(motor[k], (target[k] - spin) * wheelInertia, motorLimit[k]);
+        // Rolling resistance, a bounded torque against the wheel's turning; then the
+        // motor, driving the wheel to its target speed within the torque limit. In this
+        // order the tyre sees the speed the motor holds, so there is no steady-state shortfall.
         spin += params.invWheelInertia * clampAccumulate(rolling[k], -spin * wheelInertia, rollingLimit);
+        spin += params.invWheelInertia * clampAccumulate(motor[k], (target[k] - spin) * wheelInertia, motorLimit[k]);
       }
       // Tyre: remove the rolling slip and the sideways sliding, within the friction circle.
       const double contactX = vx - w * side[k];

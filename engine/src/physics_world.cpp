@@ -69,6 +69,9 @@ b2Body* PhysicsWorld::addRobot(const RobotTypeDef& type, const Eigen::Vector3d& 
   bodyDef.position.Set(static_cast<float>(axlePose.x() - type.axleOffset * c),
                        static_cast<float>(axlePose.y() - type.axleOffset * s));
   bodyDef.angle = static_cast<float>(axlePose.z());
+  // A robot creeping slower than Box2D's sleep tolerance (1 cm/s) would have its velocity
+  // zeroed every half second; the tyres, not Box2D, decide when a robot is at rest.
+  bodyDef.allowSleep = false;
   b2Body* body = world_->CreateBody(&bodyDef);
   b2PolygonShape chassis;
   chassis.SetAsBox(static_cast<float>(type.length / 2), static_cast<float>(type.width / 2));

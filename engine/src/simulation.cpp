@@ -80,6 +80,7 @@ struct Simulation::State {
   std::vector<NeighbourEstimate> neighbourEstimates;
   std::vector<NeighbourError> neighbourErrors;
   std::vector<RobotMessage> outboxes;
+  std::vector<char> reportedIsolated;  // isolation as last reported in an event
 
   explicit State(SimulationDef d)
       : def(std::move(d)), trajectory(def.trajectory), physics(def.world) {}
@@ -95,6 +96,7 @@ struct Simulation::State {
   void sense();
   void estimate();
   void control();
+  void reportIsolation();
   void recordSample();
   void broadcast();
   void actuate();
@@ -124,6 +126,7 @@ Simulation::Simulation(SimulationDef def) : state_(std::make_unique<State>(std::
   }
   s.communication = CommunicationLayer(s.def.estimationGraph, s.def.controlGraph, initial, s.def.messageHistory);
   s.outboxes.resize(static_cast<std::size_t>(n));
+  s.reportedIsolated.assign(static_cast<std::size_t>(n), 0);
 
   // The formation error is a mean over robot pairs; past maxFormationPairs it is the mean
   // over a fixed seeded sample of pairs, so that it stays O(pairs) per sample.
@@ -158,6 +161,7 @@ bool Simulation::advance(SampleHook* hook) {
   s.communicate();                      // deliver (xi_j[k], xidot_j[k-1], e_j[k-1])
   s.sense();                            // odometry and the true pose at kT
   s.estimate();                         // xidot_i[k], eq. 3
+  s.reportIsolation();                  // events when followers lose or regain all neighbours
   s.control();                          // u_i, e_i, wheel set points, eq. 4
   s.recordSample();                     // metrics at kT
   s.broadcast();                        // xi_i[k+1] = xi_i[k] + T xidot_i[k]; send
@@ -201,7 +205,7 @@ void Simulation::State::refreshTopology() {
   int controlEdges = 0;
   const auto controlList = def.controlGraph.edges();
   for (std::size_t e = 0; e < controlList.size(); ++e) {
-    if (seams.controlLinks[e].up && seams.robots[controlList[e].from].sends) ++controlEdges;
+    if (seams.controlLinks[e].up && seams.robots[controlList[e].from].sends && isActive[controlList[e].from]) ++controlEdges;
   }
   reachability = checkLeaderSpanningTree(usable, isLeader, isActive);
   SimEvent event;
@@ -260,6 +264,24 @@ void Simulation::State::estimate() {
         estimatorRate(r.role, r.xi, r.xidot, neighbourEstimates, reference, def.gamma, def.isolated);
     r.xidot = rate.xidot;
     r.isolated = rate.isolated;
+  }
+}
+
+void Simulation::State::reportIsolation() {
+  SimEvent isolated, reconnected;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const bool now = robots[i].isolated && inTeam(static_cast<int>(i));
+    if (now == static_cast<bool>(reportedIsolated[i])) continue;
+    reportedIsolated[i] = now;
+    (now ? isolated : reconnected).robotIds.push_back(def.robots[i].id);
+  }
+  const double t = static_cast<double>(sample) * period();
+  for (auto [event, kind] : {std::pair{&isolated, EventKind::kIsolated}, std::pair{&reconnected, EventKind::kReconnected}}) {
+    if (event->robotIds.empty()) continue;
+    event->sample = sample;
+    event->t = t;
+    event->kind = kind;
+    events.push_back(std::move(*event));
   }
 }
 

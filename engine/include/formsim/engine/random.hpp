@@ -16,6 +16,8 @@ enum class StreamPurpose : std::uint64_t {
   kMessageLoss = 4,     ///< per-message loss draws, one stream per fault
   kFaultTargets = 5,    ///< random target selection, one stream per fault
   kFaultSignal = 6,     ///< byzantine noise, jitter and other per-sample draws, per fault
+  kStartJitter = 7,     ///< [team] start_jitter, one stream per robot
+  kEstimateJitter = 8,  ///< [team] initial_estimate_jitter, one stream per robot
 };
 
 class Random {

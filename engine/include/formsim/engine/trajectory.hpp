@@ -27,7 +27,8 @@ struct TrajectoryDef {
   Vec2 start{0.0, 0.0};          ///< m, position of the virtual centre at t = 0
   double startTheta = 0.0;       ///< rad, orientation at t = 0 (an offset in tangent mode)
   double speed = 0.05;           ///< m/s along the path (line, circle, waypoints)
-  double heading = 0.0;          ///< rad, initial direction of travel (line, circle, figure eight)
+  double heading = 0.0;          ///< rad, initial direction of travel (line, circle); the
+                                 ///< long axis of a figure eight
   double radius = 0.9;           ///< m (circle)
   bool clockwise = false;        ///< circle direction
   double width = 2.0;            ///< m, figure-eight extent along `heading`

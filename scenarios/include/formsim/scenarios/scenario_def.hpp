@@ -3,6 +3,7 @@
 // scenario knows (its name, outputs, and the id <-> index map of its robots).
 
 #include <formsim/engine/simulation_def.hpp>
+#include <formsim/faults/fault_def.hpp>
 
 #include <string>
 #include <vector>
@@ -21,6 +22,8 @@ struct ScenarioDef {
   std::string sourcePath;   ///< the file it came from
   engine::SimulationDef sim;
   OutputDef output;
+  std::vector<faults::FaultDef> faults;  ///< [[faults]], in file order
+  faults::RecoveryDef recovery;          ///< [recovery]: how fault recovery is judged
   std::vector<std::string> overrides;  ///< the --set k=v applied, in order
 
   /// Index of the robot with this scenario id, or -1.

@@ -1,0 +1,45 @@
+#include <formsim/engine/estimator_stability.hpp>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+
+namespace formsim::engine {
+
+std::optional<double> estimatorSpectralRadius(const Digraph& graph, std::span<const Role> roles, double gamma,
+                                              double period, IsolatedPolicy isolated) {
+  const int n = graph.nodeCount();
+  if (n > kMaxStabilityCheckRobots) return std::nullopt;
+  // Row i of Mr and Mx: the weights eq. 3 gives to neighbours' rates and to the estimates.
+  Eigen::MatrixXd mr = Eigen::MatrixXd::Zero(n, n), mx = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    std::vector<int> used;
+    const bool hearsLeader = std::any_of(graph.inEdges(i).begin(), graph.inEdges(i).end(),
+                                         [&](const Edge& e) { return roles[e.from] == Role::kLeader; });
+    for (const Edge& e : graph.inEdges(i)) {
+      if (roles[i] == Role::kIntelligent && hearsLeader && roles[e.from] != Role::kLeader) continue;
+      used.push_back(e.from);
+    }
+    if (roles[i] != Role::kLeader && used.empty()) {
+      // Isolated: dead reckoning keeps the own rate; hold zeroes it.
+      if (isolated == IsolatedPolicy::kDeadReckon) mr(i, i) = 1.0;
+      continue;
+    }
+    const double divisor = static_cast<double>(used.size()) + (roles[i] == Role::kLeader ? 1.0 : 0.0);
+    if (roles[i] == Role::kLeader) mx(i, i) -= gamma / divisor;  // the anchor to xi_d (= 0 here)
+    for (int j : used) {
+      mr(i, j) += 1.0 / divisor;
+      mx(i, i) -= gamma / divisor;
+      mx(i, j) += gamma / divisor;
+    }
+  }
+  Eigen::MatrixXd a(2 * n, 2 * n);
+  a.topLeftCorner(n, n) = Eigen::MatrixXd::Identity(n, n) + period * mx;
+  a.topRightCorner(n, n) = period * mr;
+  a.bottomLeftCorner(n, n) = mx;
+  a.bottomRightCorner(n, n) = mr;
+  Eigen::EigenSolver<Eigen::MatrixXd> solver(a, /*computeEigenvectors=*/false);
+  return solver.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+}  // namespace formsim::engine

@@ -1,0 +1,377 @@
+#include <formsim/faults/scheduler.hpp>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace formsim::faults {
+
+namespace {
+
+using engine::Role;
+
+std::int64_t toSamples(double seconds, double period) {
+  return static_cast<std::int64_t>(std::llround(seconds / period));
+}
+
+double drawTime(const TimeSpec& spec, engine::Random& stream) {
+  return spec.random ? stream.uniform(spec.low, spec.high) : spec.value;
+}
+
+bool isLinkFault(FaultKind kind) {
+  return kind == FaultKind::kLinkDropout || kind == FaultKind::kCommDelay;
+}
+
+// Faults whose effect changes every sample, not only when they start or end.
+bool hasSampleEffects(const FaultDef& def) {
+  return (def.kind == FaultKind::kLinkDropout && def.dropout != DropoutMode::kWindow) ||
+         (def.kind == FaultKind::kCommDelay && def.jitter > 0.0) ||
+         (def.kind == FaultKind::kByzantineLeader && def.signal != SignalMode::kBias);
+}
+
+}  // namespace
+
+FaultScheduler::FaultScheduler(const engine::SimulationDef& def, std::vector<FaultDef> faults) : def_(def) {
+  estimationEdges_ = def.estimationGraph.edges();
+  controlEdges_ = def.controlGraph.edges();
+  for (std::size_t e = 0; e < estimationEdges_.size(); ++e)
+    estimationIndex_[{estimationEdges_[e].from, estimationEdges_[e].to}] = static_cast<int>(e);
+  for (std::size_t e = 0; e < controlEdges_.size(); ++e)
+    controlIndex_[{controlEdges_[e].from, controlEdges_[e].to}] = static_cast<int>(e);
+
+  const double period = def.controllerPeriod();
+  for (std::size_t f = 0; f < faults.size(); ++f) {
+    ScheduledFault s;
+    s.def = std::move(faults[f]);
+    // Each fault draws from streams of its own, keyed by its position in the file, so
+    // adding a fault never changes another fault's draws.
+    engine::Random timing = engine::Random::stream(def.seed, engine::StreamPurpose::kFaultSchedule, f);
+    s.stream = engine::Random::stream(def.seed, engine::StreamPurpose::kFaultSignal, f);
+    s.targetStream = engine::Random::stream(def.seed, engine::StreamPurpose::kFaultTargets, f);
+    s.startSample = toSamples(drawTime(s.def.at, timing), period);
+    s.tStart = static_cast<double>(s.startSample) * period;
+    if (s.def.duration) {
+      s.endSample = s.startSample + std::max<std::int64_t>(1, toSamples(drawTime(*s.def.duration, timing), period));
+      s.tEnd = static_cast<double>(s.endSample) * period;
+    }
+    faults_.push_back(std::move(s));
+  }
+}
+
+int FaultScheduler::requiredMessageHistory(const engine::SimulationDef& def, const std::vector<FaultDef>& faults) {
+  std::int64_t longest = 0;
+  for (const FaultDef& f : faults) {
+    if (f.kind != FaultKind::kCommDelay) continue;
+    const double period = def.controllerPeriod();
+    longest = std::max(longest, toSamples(f.delay, period) + static_cast<std::int64_t>(std::ceil(f.jitter / period - 1e-9)));
+  }
+  return static_cast<int>(longest) + 1;
+}
+
+void FaultScheduler::resolveTargets(ScheduledFault& fault, const engine::Simulation& sim) {
+  const int n = static_cast<int>(def_.robots.size());
+  auto indexOf = [this](int id) {
+    for (std::size_t i = 0; i < def_.robots.size(); ++i)
+      if (def_.robots[i].id == id) return static_cast<int>(i);
+    return -1;
+  };
+  fault.robots.clear();
+  fault.estimationLinks.clear();
+  fault.controlLinks.clear();
+  const bool estimation = fault.def.graph != GraphSelection::kControl;
+  const bool control = fault.def.graph != GraphSelection::kEstimation;
+  auto addLink = [&](int from, int to) {
+    if (estimation) {
+      if (auto it = estimationIndex_.find({from, to}); it != estimationIndex_.end()) fault.estimationLinks.push_back(it->second);
+    }
+    if (control) {
+      if (auto it = controlIndex_.find({from, to}); it != controlIndex_.end()) fault.controlLinks.push_back(it->second);
+    }
+  };
+  auto addRobotLinks = [&](int robot) {
+    for (const engine::Edge& e : estimationEdges_)
+      if (estimation && (e.from == robot || e.to == robot)) fault.estimationLinks.push_back(estimationIndex_[{e.from, e.to}]);
+    for (const engine::Edge& e : controlEdges_)
+      if (control && (e.from == robot || e.to == robot)) fault.controlLinks.push_back(controlIndex_[{e.from, e.to}]);
+  };
+  auto robotsWhere = [&](auto predicate) {
+    std::vector<int> out;
+    for (int i = 0; i < n; ++i)
+      if (sim.seams().robots[i].present && predicate(i)) out.push_back(i);
+    return out;
+  };
+  // Leader switches and partitions name their robots in their own keys.
+  if (fault.def.kind == FaultKind::kLeaderSwitch) {
+    for (int id : {fault.def.fromRobot, fault.def.toRobot})
+      if (int i = indexOf(id); i >= 0) fault.robots.push_back(i);
+    return;
+  }
+  if (fault.def.kind == FaultKind::kPartition) {
+    for (const auto& group : fault.def.groups)
+      for (int id : group)
+        if (int i = indexOf(id); i >= 0) fault.robots.push_back(i);
+    return;
+  }
+  const bool linkFault = isLinkFault(fault.def.kind);
+  std::vector<TargetSpec> targets = fault.def.targets;
+  if (targets.empty()) targets.push_back({TargetSpec::Kind::kAll});
+  for (const TargetSpec& t : targets) {
+    std::vector<int> robots;
+    switch (t.kind) {
+      case TargetSpec::Kind::kRobot:
+      case TargetSpec::Kind::kRobotLinks:
+        robots.push_back(indexOf(t.robotId));
+        break;
+      case TargetSpec::Kind::kLeaders:
+        robots = robotsWhere([&](int i) { return sim.role(i) == Role::kLeader; });
+        break;
+      case TargetSpec::Kind::kFollowers:
+        robots = robotsWhere([&](int i) { return sim.role(i) != Role::kLeader; });
+        break;
+      case TargetSpec::Kind::kRandom: {
+        std::vector<int> pool = robotsWhere([](int) { return true; });
+        // A partial Fisher-Yates shuffle with the fault's own stream.
+        const int count = std::min<int>(t.count, static_cast<int>(pool.size()));
+        for (int k = 0; k < count; ++k) {
+          const int pick = k + static_cast<int>(fault.targetStream.below(static_cast<std::uint64_t>(pool.size() - k)));
+          std::swap(pool[k], pool[pick]);
+        }
+        robots.assign(pool.begin(), pool.begin() + count);
+        break;
+      }
+      case TargetSpec::Kind::kEdge: {
+        const int from = indexOf(t.from), to = indexOf(t.to);
+        addLink(from, to);
+        if (t.bothWays || fault.def.symmetric) addLink(to, from);
+        continue;
+      }
+      case TargetSpec::Kind::kAll:
+        if (linkFault) {
+          for (std::size_t e = 0; estimation && e < estimationEdges_.size(); ++e) fault.estimationLinks.push_back(static_cast<int>(e));
+          for (std::size_t e = 0; control && e < controlEdges_.size(); ++e) fault.controlLinks.push_back(static_cast<int>(e));
+          continue;
+        }
+        for (int i = 0; i < n; ++i) robots.push_back(i);
+        break;
+    }
+    for (int r : robots) {
+      if (r < 0) continue;
+      if (linkFault) {
+        addRobotLinks(r);
+      } else {
+        fault.robots.push_back(r);
+      }
+    }
+  }
+  for (auto* list : {&fault.robots, &fault.estimationLinks, &fault.controlLinks}) {
+    std::sort(list->begin(), list->end());
+    list->erase(std::unique(list->begin(), list->end()), list->end());
+  }
+  fault.burstBad.assign(fault.estimationLinks.size() + fault.controlLinks.size(), 0);
+}
+
+void FaultScheduler::applyStructure(engine::Simulation& sim) {
+  // The seams are rebuilt from the definition and every active fault in file order, so
+  // overlapping faults compose and an ending fault leaves no trace.
+  engine::Seams& seams = sim.seams();
+  const int n = static_cast<int>(def_.robots.size());
+  for (int i = 0; i < n; ++i) {
+    seams.robots[i] = engine::RobotSeam{};
+    seams.robots[i].present = def_.robots[i].active;
+  }
+  for (auto& link : seams.estimationLinks) link = engine::LinkSeam{};
+  for (auto& link : seams.controlLinks) link = engine::LinkSeam{};
+  std::vector<Role> roles(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) roles[i] = def_.robots[i].role;
+  auto indexOf = [this](int id) {
+    for (std::size_t i = 0; i < def_.robots.size(); ++i)
+      if (def_.robots[i].id == id) return static_cast<int>(i);
+    return -1;
+  };
+  auto forLinks = [&seams](const ScheduledFault& f, auto apply) {
+    for (int e : f.estimationLinks) apply(seams.estimationLinks[e]);
+    for (int e : f.controlLinks) apply(seams.controlLinks[e]);
+  };
+  for (const ScheduledFault& f : faults_) {
+    if (!f.active) continue;
+    const FaultDef& d = f.def;
+    switch (d.kind) {
+      case FaultKind::kRobotLoss:
+        for (int r : f.robots) {
+          engine::RobotSeam& seam = seams.robots[r];
+          seam.sends = false;
+          if (d.lossMode == LossMode::kHalt) {
+            seam.motion = engine::Motion::kHalted;
+            seam.computes = false;
+          } else if (d.lossMode == LossMode::kFrozen) {
+            seam.motion = engine::Motion::kFrozen;
+            seam.computes = false;
+          }
+        }
+        break;
+      case FaultKind::kLinkDropout:
+        if (d.dropout == DropoutMode::kWindow) forLinks(f, [](engine::LinkSeam& l) { l.up = false; });
+        break;
+      case FaultKind::kPartition: {
+        // A robot's group is the first that lists it; unlisted robots share one more.
+        std::vector<int> group(static_cast<std::size_t>(n), static_cast<int>(d.groups.size()));
+        for (std::size_t g = d.groups.size(); g-- > 0;)
+          for (int id : d.groups[g])
+            if (int i = indexOf(id); i >= 0) group[i] = static_cast<int>(g);
+        for (std::size_t e = 0; e < estimationEdges_.size(); ++e)
+          if (d.graph != GraphSelection::kControl && group[estimationEdges_[e].from] != group[estimationEdges_[e].to])
+            seams.estimationLinks[e].up = false;
+        for (std::size_t e = 0; e < controlEdges_.size(); ++e)
+          if (d.graph != GraphSelection::kEstimation && group[controlEdges_[e].from] != group[controlEdges_[e].to])
+            seams.controlLinks[e].up = false;
+        break;
+      }
+      case FaultKind::kLeaderSwitch:
+        if (int from = indexOf(d.fromRobot); from >= 0) roles[from] = d.followerKind;
+        if (int to = indexOf(d.toRobot); to >= 0) roles[to] = Role::kLeader;
+        break;
+      case FaultKind::kLeaderAdd:
+        for (int r : f.robots) roles[r] = Role::kLeader;
+        break;
+      case FaultKind::kLeaderRemove:
+        for (int r : f.robots) roles[r] = d.followerKind;
+        break;
+      case FaultKind::kCommDelay: {
+        const int delay = static_cast<int>(toSamples(d.delay, def_.controllerPeriod()));
+        forLinks(f, [&](engine::LinkSeam& l) {
+          l.delaySamples = std::max(l.delaySamples, delay);
+          l.reorder = l.reorder || d.reorder;
+        });
+        break;
+      }
+      case FaultKind::kByzantineLeader:
+        if (d.signal == SignalMode::kBias)
+          for (int r : f.robots) seams.robots[r].sentEstimateError += d.value;
+        break;
+      case FaultKind::kSensor:
+        for (int r : f.robots) {
+          engine::RobotSeam& seam = seams.robots[r];
+          seam.odometryBias += d.bias;
+          seam.odometryDrift += d.drift;
+          seam.odometryNoise = seam.odometryNoise.cwiseMax(d.noise);
+          seam.odometryStuck = seam.odometryStuck || d.stuck;
+        }
+        break;
+      case FaultKind::kActuator:
+        for (int r : f.robots) {
+          engine::RobotSeam& seam = seams.robots[r];
+          for (int w = 0; w < 2; ++w) {
+            const bool selected = d.wheel == WheelSelection::kBoth || (w == 0) == (d.wheel == WheelSelection::kLeft);
+            if (!selected) continue;
+            seam.wheelGain[w] *= d.gain;
+            seam.wheelStuck[w] = seam.wheelStuck[w] || d.wheelStuck;
+          }
+          seam.topSpeedScale *= d.topSpeed;
+        }
+        break;
+      case FaultKind::kRobotJoin:
+        for (int r : f.robots) seams.robots[r].present = true;
+        break;
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    if (sim.role(i) != roles[i]) sim.setRole(i, roles[i]);
+  seams.topologyChanged = true;
+}
+
+void FaultScheduler::applySampleEffects(engine::Simulation& sim) {
+  engine::Seams& seams = sim.seams();
+  const double period = def_.controllerPeriod();
+  // Per-message effects are drawn afresh each sample; clear last sample's first so that
+  // several faults on one link combine (any loss loses the message).
+  for (int index : stochastic_) {
+    const ScheduledFault& f = faults_[index];
+    if (f.def.kind == FaultKind::kLinkDropout) {
+      for (int e : f.estimationLinks) seams.estimationLinks[e].lostNow = false;
+      for (int e : f.controlLinks) seams.controlLinks[e].lostNow = false;
+    }
+  }
+  for (int index : stochastic_) {
+    ScheduledFault& f = faults_[index];
+    const FaultDef& d = f.def;
+    if (d.kind == FaultKind::kLinkDropout) {
+      std::size_t k = 0;
+      auto draw = [&](engine::LinkSeam& link) {
+        bool lost;
+        if (d.dropout == DropoutMode::kBernoulli) {
+          lost = f.stream.bernoulli(d.probability);
+        } else {
+          char& bad = f.burstBad[k];
+          bad = bad ? !f.stream.bernoulli(d.pRecover) : f.stream.bernoulli(d.pFail);
+          lost = bad;
+        }
+        link.lostNow = link.lostNow || lost;
+        ++k;
+      };
+      for (int e : f.estimationLinks) draw(seams.estimationLinks[e]);
+      for (int e : f.controlLinks) draw(seams.controlLinks[e]);
+    } else if (d.kind == FaultKind::kCommDelay) {
+      const int base = static_cast<int>(toSamples(d.delay, period));
+      const std::uint64_t spread = static_cast<std::uint64_t>(std::ceil(d.jitter / period - 1e-9)) + 1;
+      auto jitter = [&](engine::LinkSeam& link) { link.delaySamples = base + static_cast<int>(f.stream.below(spread)); };
+      for (int e : f.estimationLinks) jitter(seams.estimationLinks[e]);
+      for (int e : f.controlLinks) jitter(seams.controlLinks[e]);
+    } else if (d.kind == FaultKind::kByzantineLeader) {
+      for (int r : f.robots) {
+        if (d.signal == SignalMode::kRamp) {
+          seams.robots[r].sentEstimateError = d.value * (static_cast<double>(sim.sample()) * period - f.tStart);
+        } else {
+          seams.robots[r].sentEstimateError = {f.stream.normal() * d.value.x(), f.stream.normal() * d.value.y(),
+                                               f.stream.normal() * d.value.z()};
+        }
+      }
+    }
+  }
+}
+
+void FaultScheduler::beforeSample(engine::Simulation& sim) {
+  const std::int64_t k = sim.sample();
+  if (k >= nextChange_) {
+    // Start and end the faults due now, then rebuild the structural seams once.
+    bool changed = false;
+    nextChange_ = std::numeric_limits<std::int64_t>::max();
+    for (ScheduledFault& f : faults_) {
+      if (!f.active && f.startSample == k && (f.endSample < 0 || f.endSample > k)) {
+        resolveTargets(f, sim);
+        f.active = true;
+        changed = true;
+        events_.push_back({k, static_cast<double>(k) * def_.controllerPeriod(), true, &f});
+      } else if (f.active && f.endSample == k) {
+        f.active = false;
+        changed = true;
+        events_.push_back({k, static_cast<double>(k) * def_.controllerPeriod(), false, &f});
+      }
+      if (f.startSample > k) nextChange_ = std::min(nextChange_, f.startSample);
+      if (f.endSample > k && (f.active || f.startSample > k)) nextChange_ = std::min(nextChange_, f.endSample);
+    }
+    if (changed) {
+      applyStructure(sim);
+      stochastic_.clear();
+      for (std::size_t i = 0; i < faults_.size(); ++i)
+        if (faults_[i].active && hasSampleEffects(faults_[i].def)) stochastic_.push_back(static_cast<int>(i));
+    }
+  }
+  if (!stochastic_.empty()) applySampleEffects(sim);
+}
+
+void FaultScheduler::applyStructureAt(engine::Simulation& sim, std::int64_t sample) {
+  for (ScheduledFault& f : faults_) {
+    f.active = f.startSample <= sample && (f.endSample < 0 || f.endSample > sample);
+    if (f.active) resolveTargets(f, sim);
+  }
+  applyStructure(sim);
+}
+
+std::vector<FaultEvent> FaultScheduler::takeEvents() {
+  std::vector<FaultEvent> out;
+  out.swap(events_);
+  return out;
+}
+
+}  // namespace formsim::faults

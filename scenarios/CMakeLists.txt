@@ -1,0 +1,37 @@
+# formsim::scenarios — TOML -> definition structs, and running them with outputs.
+add_library(formsim_scenarios STATIC
+  src/diagnostics.cpp
+  src/diagnostic_sink.cpp
+  src/suggestions.cpp
+  src/toml_reader.cpp
+  src/overrides.cpp
+  src/formation_shapes.cpp
+  src/topology.cpp
+  src/scenario_def.cpp
+  src/read_simulation.cpp
+  src/read_world.cpp
+  src/read_trajectory.cpp
+  src/read_robot_types.cpp
+  src/read_formation.cpp
+  src/read_team.cpp
+  src/read_graphs.cpp
+  src/loader.cpp
+)
+add_library(formsim::scenarios ALIAS formsim_scenarios)
+set_target_properties(formsim_scenarios PROPERTIES EXPORT_NAME scenarios POSITION_INDEPENDENT_CODE ON)
+target_include_directories(formsim_scenarios PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(formsim_scenarios PUBLIC formsim_engine formsim_faults PRIVATE tomlplusplus::tomlplusplus)
+
+# Running a scenario and writing its outputs (summary.json, timeseries.csv, events.jsonl).
+find_package(nlohmann_json 3 REQUIRED)
+target_sources(formsim_scenarios PRIVATE
+  src/run_outputs.cpp
+  src/summary.cpp
+  src/runner.cpp
+)
+target_link_libraries(formsim_scenarios PRIVATE nlohmann_json::nlohmann_json)
+
+# [[faults]] and [recovery].
+target_sources(formsim_scenarios PRIVATE src/read_faults.cpp)

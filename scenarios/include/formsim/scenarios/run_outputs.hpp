@@ -1,0 +1,68 @@
+#pragma once
+// The three files of a run: summary.json, timeseries.csv and events.jsonl (the output
+// contract is in docs/outputs.md). Each is written under a temporary name and renamed
+// only when the run completes, so a failed or interrupted run leaves nothing that looks
+// complete.
+
+#include <formsim/engine/records.hpp>
+#include <formsim/scenarios/scenario_def.hpp>
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace formsim::scenarios {
+
+/// A running 64-bit FNV-1a digest of the recorded results, so that a user can compare two
+/// runs with one string.
+class ResultDigest {
+ public:
+  void add(const std::string& bytes);
+  std::string hex() const;
+
+ private:
+  std::uint64_t hash_ = 0xcbf29ce484222325ULL;
+};
+
+/// One row per robot per recorded sample, formatted with shortest round-trip numbers.
+void appendTimeseriesRows(const engine::SampleRecord& record, std::string& out);
+std::string timeseriesHeader();
+
+/// One JSON object per line.
+std::string eventLine(const engine::SimEvent& event);
+/// {"t":0,"sample":0,"type":"warning","message":...}
+std::string warningEventLine(const std::string& message);
+/// `text` as a JSON string literal, quotes included.
+std::string jsonString(const std::string& text);
+
+class RunOutputs {
+ public:
+  /// Nothing is opened when `directory` is empty: the run only computes.
+  RunOutputs(std::string directory, bool writeTimeseries);
+  ~RunOutputs();  ///< removes the temporary files unless commit() succeeded
+  RunOutputs(const RunOutputs&) = delete;
+  RunOutputs& operator=(const RunOutputs&) = delete;
+
+  /// Creates the directory and opens the temporary files. False with `error` set on failure.
+  bool open(std::string& error);
+  void writeTimeseries(const engine::SampleRecord& record);
+  void writeEventLine(const std::string& line);
+  /// Writes summary.json and renames every file into place.
+  bool commit(const std::string& summaryJson, std::string& error);
+  /// Removes the temporary files (a failed or interrupted run).
+  void discard();
+
+  const ResultDigest& digest() const { return digest_; }
+
+ private:
+  std::string directory_;
+  bool writeTimeseries_ = true;
+  std::FILE* timeseries_ = nullptr;
+  std::FILE* events_ = nullptr;
+  std::string buffer_;
+  ResultDigest digest_;
+  bool committed_ = false;
+};
+
+}  // namespace formsim::scenarios

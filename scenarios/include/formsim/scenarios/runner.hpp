@@ -1,0 +1,54 @@
+#pragma once
+// Runs a loaded scenario headless: the simulation, its fault schedule, and its outputs.
+
+#include <formsim/engine/simulation.hpp>
+#include <formsim/faults/scheduler.hpp>
+#include <formsim/scenarios/scenario_def.hpp>
+
+#include <atomic>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace formsim::scenarios {
+
+/// Sees the simulation after every controller sample (the frame recorder, the window).
+class SampleObserver {
+ public:
+  virtual ~SampleObserver() = default;
+  virtual void afterSample(const engine::Simulation& sim) = 0;
+};
+
+struct RunOptions {
+  std::string outDir;                      ///< empty: write no files
+  std::ostream* progress = nullptr;        ///< a progress line for runs longer than ~2 s
+  const std::atomic<bool>* stop = nullptr; ///< set (by a signal handler) to stop early
+  SampleObserver* observer = nullptr;
+  std::vector<std::string> warnings;       ///< the loader's warnings, logged as events at t = 0
+};
+
+struct RunReport {
+  bool completed = false;
+  std::string error;         ///< why not, when not completed
+  double wallSeconds = 0.0;
+  std::string digest;        ///< of the recorded results
+  std::string summaryJson;   ///< what summary.json holds
+};
+
+class ScenarioRunner {
+ public:
+  explicit ScenarioRunner(const ScenarioDef& scenario);
+  ~ScenarioRunner();
+
+  engine::Simulation& simulation();
+  const faults::FaultScheduler& faultScheduler() const;
+  /// Runs to the end of the scenario's duration and writes the outputs.
+  RunReport run(const RunOptions& options);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace formsim::scenarios

@@ -1,0 +1,30 @@
+#pragma once
+// summary.json: the run's identity, its speed, and every metric's summary, team and per
+// robot (SPEC section 6; the contract is in docs/outputs.md).
+
+#include <formsim/engine/simulation.hpp>
+#include <formsim/faults/recovery.hpp>
+#include <formsim/faults/scheduler.hpp>
+#include <formsim/scenarios/scenario_def.hpp>
+
+#include <string>
+#include <vector>
+
+namespace formsim::scenarios {
+
+/// One fault as the summary reports it.
+struct FaultReport {
+  const faults::ScheduledFault* fault = nullptr;
+  std::vector<std::string> targets;  ///< robot ids and links ("2->3"), as resolved
+  faults::FaultOutcome outcome;
+};
+
+struct RunFacts {
+  double wallSeconds = 0.0;
+  std::string digest;
+  std::vector<FaultReport> faults;
+};
+
+std::string summaryJson(const ScenarioDef& scenario, const engine::Simulation& sim, const RunFacts& facts);
+
+}  // namespace formsim::scenarios

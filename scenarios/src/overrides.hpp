@@ -1,0 +1,21 @@
+#pragma once
+// Command-line overrides (`--set key.path=value`), applied to the parsed tree before it is
+// checked, so that an overridden value is checked exactly like one written in the file.
+
+#include "diagnostic_sink.hpp"
+
+#include <toml++/toml.h>
+#include <span>
+#include <string>
+
+namespace formsim::scenarios {
+
+/// Applies each "key.path=value" in order. Path segments are split on '.'; a segment that
+/// is an integer indexes an array (0-based; the array's size appends). The value is read as
+/// TOML, or taken as a plain string when it is not valid TOML. Missing tables on the way are
+/// created. A malformed override or a path that runs into a non-table is reported with file
+/// "--set" and skipped.
+void applyOverrides(toml::table& root, std::span<const std::string> overrides,
+                    DiagnosticSink& sink);
+
+}  // namespace formsim::scenarios

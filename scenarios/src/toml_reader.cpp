@@ -1,0 +1,426 @@
+#include "toml_reader.hpp"
+
+#include "suggestions.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+
+namespace formsim::scenarios {
+
+namespace {
+
+const toml::source_region kNowhere{};
+
+std::string quoted(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string joinQuoted(std::span<const std::string> names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) {
+      out += i + 1 == names.size() ? " or " : ", ";
+    }
+    out += quoted(names[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string formatNumber(double value) {
+  // Whole numbers print as integers (1000000, not 1e+06), as a person would write them.
+  if (value == std::floor(value) && std::abs(value) < 1e15) {
+    return std::to_string(static_cast<long long>(value));
+  }
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string checkBounds(double value, const Bounds& bounds) {
+  const bool ok = (!bounds.above || value > *bounds.above) &&
+                  (!bounds.atLeast || value >= *bounds.atLeast) &&
+                  (!bounds.atMost || value <= *bounds.atMost);
+  if (ok) {
+    return {};
+  }
+  std::string rule;
+  if (bounds.atLeast && bounds.atMost) {
+    rule = "between " + formatNumber(*bounds.atLeast) + " and " + formatNumber(*bounds.atMost);
+  } else {
+    if (bounds.above) {
+      rule = "> " + formatNumber(*bounds.above);
+    }
+    if (bounds.atLeast) {
+      rule = ">= " + formatNumber(*bounds.atLeast);
+    }
+    if (bounds.atMost) {
+      rule += (rule.empty() ? "<= " : " and <= ") + formatNumber(*bounds.atMost);
+    }
+  }
+  return "must be " + rule + ", got " + formatNumber(value);
+}
+
+std::string describeNode(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::string:
+      return "string " + quoted(*node.value<std::string>());
+    case toml::node_type::integer:
+      return "integer " + std::to_string(*node.value<std::int64_t>());
+    case toml::node_type::floating_point:
+      return "float " + formatNumber(*node.value<double>());
+    case toml::node_type::boolean:
+      return std::string("boolean ") + (*node.value<bool>() ? "true" : "false");
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::date:
+    case toml::node_type::time:
+    case toml::node_type::date_time:
+      return "a date/time";
+    case toml::node_type::none:
+      break;
+  }
+  return "nothing";
+}
+
+std::string pathKey(std::string_view key) {
+  const bool bare = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+  return bare ? std::string(key) : quoted(key);
+}
+
+std::string joinPath(std::string_view parent, std::string_view key) {
+  if (parent.empty()) {
+    return pathKey(key);
+  }
+  return std::string(parent) + "." + pathKey(key);
+}
+
+std::string indexPath(std::string_view parent, std::size_t index) {
+  return std::string(parent) + "[" + std::to_string(index) + "]";
+}
+
+std::optional<double> readNumber(const toml::node& node, const std::string& path,
+                                 DiagnosticSink& sink, const Bounds& bounds) {
+  // TOML keeps integers and floats apart; a person writing `duration = 60` means 60.0.
+  std::optional<double> value;
+  if (node.is_integer()) {
+    value = static_cast<double>(*node.value<std::int64_t>());
+  }
+  if (node.is_floating_point()) {
+    value = *node.value<double>();
+  }
+  if (!value) {
+    sink.error(node.source(), path, "expected a number, got " + describeNode(node));
+    return std::nullopt;
+  }
+  if (!std::isfinite(*value)) {
+    sink.error(node.source(), path, "expected a finite number, got " + describeNode(node));
+    return std::nullopt;
+  }
+  if (std::string problem = checkBounds(*value, bounds); !problem.empty()) {
+    sink.error(node.source(), path, std::move(problem));
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<std::int64_t> readInteger(const toml::node& node, const std::string& path,
+                                        DiagnosticSink& sink, const Bounds& bounds) {
+  if (!node.is_integer()) {
+    sink.error(node.source(), path, "expected an integer, got " + describeNode(node));
+    return std::nullopt;
+  }
+  const std::int64_t value = *node.value<std::int64_t>();
+  if (std::string problem = checkBounds(static_cast<double>(value), bounds); !problem.empty()) {
+    sink.error(node.source(), path, std::move(problem));
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<int> readInt(const toml::node& node, const std::string& path, DiagnosticSink& sink,
+                           const Bounds& bounds) {
+  const std::optional<std::int64_t> value = readInteger(node, path, sink, bounds);
+  if (!value) {
+    return std::nullopt;
+  }
+  if (*value < std::numeric_limits<int>::min() || *value > std::numeric_limits<int>::max()) {
+    sink.error(node.source(), path, "is out of range, got " + std::to_string(*value));
+    return std::nullopt;
+  }
+  return static_cast<int>(*value);
+}
+
+std::optional<bool> readBool(const toml::node& node, const std::string& path,
+                             DiagnosticSink& sink) {
+  if (!node.is_boolean()) {
+    sink.error(node.source(), path,
+               "expected a boolean (true or false), got " + describeNode(node));
+    return std::nullopt;
+  }
+  return *node.value<bool>();
+}
+
+std::optional<std::string> readString(const toml::node& node, const std::string& path,
+                                      DiagnosticSink& sink) {
+  if (!node.is_string()) {
+    sink.error(node.source(), path, "expected a string, got " + describeNode(node));
+    return std::nullopt;
+  }
+  return *node.value<std::string>();
+}
+
+std::optional<std::vector<double>> readNumberTuple(const toml::node& node, const std::string& path,
+                                                   DiagnosticSink& sink, std::size_t count,
+                                                   std::string_view shape) {
+  const toml::array* array = node.as_array();
+  if (!array) {
+    sink.error(node.source(), path,
+               "expected " + std::string(shape) + ", got " + describeNode(node));
+    return std::nullopt;
+  }
+  if (array->size() != count) {
+    sink.error(node.source(), path,
+               "expected " + std::string(shape) + " (" + std::to_string(count) +
+                   " numbers), got an array of " + std::to_string(array->size()));
+    return std::nullopt;
+  }
+  std::vector<double> values;
+  bool ok = true;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::optional<double> v = readNumber(*array->get(i), indexPath(path, i), sink);
+    ok = ok && v.has_value();
+    values.push_back(v.value_or(0.0));
+  }
+  if (!ok) {
+    return std::nullopt;
+  }
+  return values;
+}
+
+std::optional<engine::Vec2> readVec2(const toml::node& node, const std::string& path,
+                                     DiagnosticSink& sink) {
+  const auto v = readNumberTuple(node, path, sink, 2, "[x, y]");
+  if (!v) {
+    return std::nullopt;
+  }
+  return engine::Vec2((*v)[0], (*v)[1]);
+}
+
+std::optional<std::vector<engine::Vec2>> readVec2List(const toml::node& node,
+                                                      const std::string& path,
+                                                      DiagnosticSink& sink) {
+  const toml::array* array = node.as_array();
+  if (!array) {
+    sink.error(node.source(), path,
+               "expected an array of [x, y] points, got " + describeNode(node));
+    return std::nullopt;
+  }
+  std::vector<engine::Vec2> points;
+  bool ok = true;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const std::optional<engine::Vec2> p = readVec2(*array->get(i), indexPath(path, i), sink);
+    ok = ok && p.has_value();
+    points.push_back(p.value_or(engine::Vec2::Zero()));
+  }
+  if (!ok) {
+    return std::nullopt;
+  }
+  return points;
+}
+
+const toml::table* readTable(const toml::node& node, const std::string& path,
+                             DiagnosticSink& sink) {
+  const toml::table* table = node.as_table();
+  if (!table) {
+    sink.error(node.source(), path, "expected a table, got " + describeNode(node));
+  }
+  return table;
+}
+
+const toml::array* readArray(const toml::node& node, const std::string& path,
+                             DiagnosticSink& sink) {
+  const toml::array* array = node.as_array();
+  if (!array) {
+    sink.error(node.source(), path, "expected an array, got " + describeNode(node));
+  }
+  return array;
+}
+
+std::optional<std::string> readChoiceName(const toml::node& node, const std::string& path,
+                                          DiagnosticSink& sink,
+                                          std::span<const std::string> names) {
+  const std::string expected = "expected one of " + joinQuoted(names);
+  if (!node.is_string()) {
+    sink.error(node.source(), path, expected + ", got " + describeNode(node));
+    return std::nullopt;
+  }
+  const std::string value = *node.value<std::string>();
+  if (std::find(names.begin(), names.end(), value) != names.end()) {
+    return value;
+  }
+  std::string message = expected + ", got " + quoted(value);
+  if (const auto match = closestMatch(value, names)) {
+    message += "; did you mean " + quoted(*match) + "?";
+  }
+  sink.error(node.source(), path, std::move(message));
+  return std::nullopt;
+}
+
+TableReader::TableReader(const toml::table* table, std::string path, DiagnosticSink& sink)
+    : table_(table), path_(std::move(path)), sink_(sink) {}
+
+const toml::source_region& TableReader::where() const {
+  return table_ ? table_->source() : kNowhere;
+}
+
+const toml::node* TableReader::get(std::string_view key) {
+  if (std::find(known_.begin(), known_.end(), key) == known_.end()) {
+    known_.emplace_back(key);
+  }
+  return table_ ? table_->get(key) : nullptr;
+}
+
+bool TableReader::has(std::string_view key) const { return table_ && table_->contains(key); }
+
+bool TableReader::number(std::string_view key, double& out, const Bounds& bounds) {
+  const toml::node* node = get(key);
+  if (!node) {
+    return false;
+  }
+  const std::optional<double> value = readNumber(*node, pathOf(key), sink_, bounds);
+  if (value) {
+    out = *value;
+  }
+  return value.has_value();
+}
+
+bool TableReader::integer(std::string_view key, int& out, const Bounds& bounds) {
+  const toml::node* node = get(key);
+  if (!node) {
+    return false;
+  }
+  const std::optional<int> value = readInt(*node, pathOf(key), sink_, bounds);
+  if (value) {
+    out = *value;
+  }
+  return value.has_value();
+}
+
+bool TableReader::integer64(std::string_view key, std::int64_t& out, const Bounds& bounds) {
+  const toml::node* node = get(key);
+  if (!node) {
+    return false;
+  }
+  const std::optional<std::int64_t> value = readInteger(*node, pathOf(key), sink_, bounds);
+  if (value) {
+    out = *value;
+  }
+  return value.has_value();
+}
+
+bool TableReader::boolean(std::string_view key, bool& out) {
+  const toml::node* node = get(key);
+  if (!node) {
+    return false;
+  }
+  const std::optional<bool> value = readBool(*node, pathOf(key), sink_);
+  if (value) {
+    out = *value;
+  }
+  return value.has_value();
+}
+
+bool TableReader::string(std::string_view key, std::string& out) {
+  const toml::node* node = get(key);
+  if (!node) {
+    return false;
+  }
+  std::optional<std::string> value = readString(*node, pathOf(key), sink_);
+  if (value) {
+    out = std::move(*value);
+  }
+  return value.has_value();
+}
+
+bool TableReader::vec2(std::string_view key, engine::Vec2& out) {
+  const toml::node* node = get(key);
+  if (!node) {
+    return false;
+  }
+  const std::optional<engine::Vec2> value = readVec2(*node, pathOf(key), sink_);
+  if (value) {
+    out = *value;
+  }
+  return value.has_value();
+}
+
+bool TableReader::vec3(std::string_view key, Eigen::Vector3d& out, std::string_view shape) {
+  const toml::node* node = get(key);
+  if (!node) {
+    return false;
+  }
+  const auto value = readNumberTuple(*node, pathOf(key), sink_, 3, shape);
+  if (value) {
+    out = Eigen::Vector3d((*value)[0], (*value)[1], (*value)[2]);
+  }
+  return value.has_value();
+}
+
+const toml::table* TableReader::table(std::string_view key) {
+  const toml::node* node = get(key);
+  return node ? readTable(*node, pathOf(key), sink_) : nullptr;
+}
+
+const toml::array* TableReader::array(std::string_view key) {
+  const toml::node* node = get(key);
+  return node ? readArray(*node, pathOf(key), sink_) : nullptr;
+}
+
+bool TableReader::require(std::string_view key) {
+  get(key);
+  if (has(key)) {
+    return true;
+  }
+  sink_.error(where(), path_, "missing required key `" + std::string(key) + "`");
+  return false;
+}
+
+void TableReader::warnIgnored(std::string_view key, std::string_view why) {
+  const toml::node* node = get(key);
+  if (!node) {
+    return;
+  }
+  sink_.warning(node->source(), pathOf(key), "has no effect " + std::string(why));
+}
+
+void TableReader::finish() {
+  if (!table_) {
+    return;
+  }
+  for (const auto& [key, node] : *table_) {
+    if (std::find(known_.begin(), known_.end(), key.str()) != known_.end()) {
+      continue;
+    }
+    // A key made by --set has no source of its own; its value has.
+    const toml::source_region& where = key.source().begin.line > 0 ? key.source() : node.source();
+    sink_.error(where, pathOf(key.str()),
+                "unknown key `" + std::string(key.str()) + "`" + didYouMean(key.str(), known_));
+  }
+}
+
+}  // namespace formsim::scenarios

@@ -1,0 +1,9 @@
+formsim_add_test_binary(formsim_scenarios_tests
+  SOURCES
+    loader_test.cpp
+    overrides_test.cpp
+    formation_shapes_test.cpp
+    topology_test.cpp
+    team_test.cpp
+    shipped_scenarios_test.cpp
+  LIBS formsim_scenarios)

@@ -32,3 +32,15 @@ std::string formatMetres(double value) {
 }
 
 }  // namespace formsim::app
+
+namespace formsim::app {
+
+std::optional<std::pair<int, int>> parseSize(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X')) return std::nullopt;
+  if (w < 16 || h < 16 || w > 7680 || h > 4320) return std::nullopt;
+  return std::pair{w, h};
+}
+
+}  // namespace formsim::app

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace formsim::app {
@@ -17,5 +18,8 @@ std::optional<scenarios::ScenarioDef> loadAndReport(const std::string& path,
 
 /// "0.012" -> "0.012 s" style numbers for tables.
 std::string formatMetres(double value);
+
+/// Parses an image size "1280x720" (16..7680 x 16..4320 px); nullopt when malformed.
+std::optional<std::pair<int, int>> parseSize(const std::string& text);
 
 }  // namespace formsim::app

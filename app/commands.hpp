@@ -12,5 +12,6 @@ using CommandAction = std::function<int()>;
 CommandAction addRunCommand(CLI::App& app);
 CommandAction addValidateCommand(CLI::App& app);
 CommandAction addGraphCommand(CLI::App& app);
+CommandAction addPlotCommand(CLI::App& app);
 
 }  // namespace formsim::app

@@ -5,6 +5,7 @@
 #include "exit_codes.hpp"
 
 #include <formsim/engine/estimator_stability.hpp>
+#include <formsim/scenarios/runner.hpp>
 
 #include <Eigen/Eigenvalues>
 
@@ -21,7 +22,44 @@ struct GraphArguments {
   std::string scenario;
   std::vector<std::string> overrides;
   bool dot = false;
+  double at = -1.0;  ///< s; negative: the graphs as defined, before any fault
 };
+
+/// The graphs and roles to report: as defined, or with the faults active at a time.
+struct GraphView {
+  engine::Digraph estimation;
+  engine::Digraph control;
+  std::vector<engine::Role> roles;
+  std::vector<char> active;
+  std::vector<std::string> activeFaults;
+};
+
+GraphView viewOf(const scenarios::ScenarioDef& s, double at) {
+  GraphView view;
+  const engine::SimulationDef& def = s.sim;
+  if (at < 0) {
+    view.estimation = def.estimationGraph;
+    view.control = def.controlGraph;
+    for (const engine::RobotDef& r : def.robots) {
+      view.roles.push_back(r.role);
+      view.active.push_back(r.active);
+    }
+    return view;
+  }
+  scenarios::ScenarioRunner runner(s);
+  runner.applyFaultStructureAt(at);
+  const engine::Simulation& sim = runner.simulation();
+  view.estimation = sim.effectiveEstimationGraph();
+  view.control = sim.effectiveControlGraph();
+  for (std::size_t i = 0; i < def.robots.size(); ++i) {
+    const engine::RobotSeam& seam = sim.seams().robots[i];
+    view.roles.push_back(sim.role(static_cast<int>(i)));
+    view.active.push_back(seam.present && seam.computes && seam.motion == engine::Motion::kDriving);
+  }
+  for (const faults::ScheduledFault& f : runner.faultScheduler().schedule())
+    if (f.active) view.activeFaults.push_back(f.def.id + " (" + std::string(faults::faultKindName(f.def.kind)) + ")");
+  return view;
+}
 
 std::string formatComplex(const std::complex<double>& z) {
   char buffer[64];
@@ -55,19 +93,31 @@ void printSpectrum(const char* label, const std::vector<std::complex<double>>& v
   std::printf("\n");
 }
 
-int printReport(const scenarios::ScenarioDef& s) {
+int printReport(const scenarios::ScenarioDef& s, double at) {
   const engine::SimulationDef& def = s.sim;
+  const GraphView view = viewOf(s, at);
   const int n = static_cast<int>(def.robots.size());
-  std::vector<char> isLeader(static_cast<std::size_t>(n)), isActive(static_cast<std::size_t>(n));
-  std::printf("%s: %d robots; leaders:", s.name.c_str(), n);
+  std::vector<char> isLeader(static_cast<std::size_t>(n));
+  std::printf("%s: %d robots", s.name.c_str(), n);
+  if (at >= 0) std::printf(" at t = %g s", at);
+  std::printf("; leaders:");
   for (int i = 0; i < n; ++i) {
-    isLeader[i] = def.robots[i].role == engine::Role::kLeader;
-    isActive[i] = def.robots[i].active;
-    if (isLeader[i]) std::printf(" %d", def.robots[i].id);
+    isLeader[i] = view.roles[i] == engine::Role::kLeader;
+    if (isLeader[i] && view.active[i]) std::printf(" %d", def.robots[i].id);
   }
-  std::printf("\n\nestimation graph G_vc (j->i: i receives xi_j), %zu edges\n", def.estimationGraph.edgeCount());
-  printEdges(s, def.estimationGraph, false);
-  const engine::LeaderReachability reach = engine::checkLeaderSpanningTree(def.estimationGraph, isLeader, isActive);
+  std::printf("\n");
+  if (at >= 0) {
+    std::printf("active faults:");
+    for (const std::string& f : view.activeFaults) std::printf(" %s", f.c_str());
+    std::printf("%s\nrobots out of the team:", view.activeFaults.empty() ? " none" : "");
+    int out = 0;
+    for (int i = 0; i < n; ++i)
+      if (!view.active[i]) std::printf(" %d", def.robots[i].id), ++out;
+    std::printf("%s\n", out == 0 ? " none" : "");
+  }
+  std::printf("\nestimation graph G_vc (j->i: i receives xi_j), %zu edges\n", view.estimation.edgeCount());
+  printEdges(s, view.estimation, false);
+  const engine::LeaderReachability reach = engine::checkLeaderSpanningTree(view.estimation, isLeader, view.active);
   if (reach.spanningTree) {
     std::printf("  spanning tree from the leaders: yes (every estimate converges to xi_d)\n");
   } else {
@@ -75,10 +125,8 @@ int printReport(const scenarios::ScenarioDef& s) {
     for (int i : reach.cutOff) std::printf(" %d", def.robots[i].id);
     std::printf("\n");
   }
-  printSpectrum("Laplacian eigenvalues", engine::laplacianSpectrum(def.estimationGraph));
-  std::vector<engine::Role> roles;
-  for (const engine::RobotDef& r : def.robots) roles.push_back(r.role);
-  if (const auto radius = engine::estimatorSpectralRadius(def.estimationGraph, roles, def.gamma,
+  printSpectrum("Laplacian eigenvalues", engine::laplacianSpectrum(view.estimation));
+  if (const auto radius = engine::estimatorSpectralRadius(view.estimation, view.roles, def.gamma,
                                                           def.controllerPeriod(), def.isolated)) {
     std::printf("  sampled estimator (gamma T = %.3g): spectral radius %.6f, %s\n", def.gamma * def.controllerPeriod(),
                 *radius,
@@ -87,11 +135,11 @@ int printReport(const scenarios::ScenarioDef& s) {
     std::printf("  sampled estimator: stability not checked above %d robots\n", engine::kMaxStabilityCheckRobots);
   }
 
-  std::printf("\ncontrol graph G (j->i: i receives e_j, weight k_ij), %zu edges\n", def.controlGraph.edgeCount());
-  printEdges(s, def.controlGraph, true);
-  printSpectrum("Laplacian eigenvalues", engine::laplacianSpectrum(def.controlGraph));
+  std::printf("\ncontrol graph G (j->i: i receives e_j, weight k_ij), %zu edges\n", view.control.edgeCount());
+  printEdges(s, view.control, true);
+  printSpectrum("Laplacian eigenvalues", engine::laplacianSpectrum(view.control));
   // The tracking errors obey edot = -(L + Gamma) e; its spectrum gives the decay rates.
-  Eigen::MatrixXd closedLoop = -engine::laplacian(def.controlGraph);
+  Eigen::MatrixXd closedLoop = -engine::laplacian(view.control);
   for (int i = 0; i < n; ++i) closedLoop(i, i) -= def.robots[i].alpha;
   Eigen::EigenSolver<Eigen::MatrixXd> solver(closedLoop, false);
   double slowest = -1e300;
@@ -101,18 +149,22 @@ int printReport(const scenarios::ScenarioDef& s) {
   return reach.spanningTree ? kExitOk : kExitFailure;
 }
 
-void printDot(const scenarios::ScenarioDef& s) {
+void printDot(const scenarios::ScenarioDef& s, double at) {
   const engine::SimulationDef& def = s.sim;
+  const GraphView view = viewOf(s, at);
   std::printf("digraph \"%s\" {\n  layout=neato; overlap=false; splines=true;\n", s.name.c_str());
   std::printf("  node [shape=circle, style=filled, fontname=\"DejaVu Sans\"];\n");
-  for (const engine::RobotDef& r : def.robots) {
-    const char* colour = r.role == engine::Role::kLeader ? "#e4572e" : r.role == engine::Role::kIntelligent ? "#4c9be8" : "#9bc53d";
+  for (std::size_t i = 0; i < def.robots.size(); ++i) {
+    const engine::RobotDef& r = def.robots[i];
+    const engine::Role role = view.roles[i];
+    const char* colour = !view.active[i] ? "#bbbbbb" : role == engine::Role::kLeader ? "#e4572e"
+                         : role == engine::Role::kIntelligent ? "#4c9be8" : "#9bc53d";
     std::printf("  r%d [label=\"%d\", fillcolor=\"%s\"%s, pos=\"%.3f,%.3f\"];\n", r.id, r.id, colour,
-                r.role == engine::Role::kLeader ? ", shape=doublecircle" : "", r.offset.x() * 3, r.offset.y() * 3);
+                role == engine::Role::kLeader ? ", shape=doublecircle" : "", r.offset.x() * 3, r.offset.y() * 3);
   }
-  for (const engine::Edge& e : def.estimationGraph.edges())
+  for (const engine::Edge& e : view.estimation.edges())
     std::printf("  r%d -> r%d [color=\"#333333\", tooltip=\"estimation\"];\n", def.robots[e.from].id, def.robots[e.to].id);
-  for (const engine::Edge& e : def.controlGraph.edges())
+  for (const engine::Edge& e : view.control.edges())
     std::printf("  r%d -> r%d [color=\"#999999\", style=dashed, label=\"%.2g\", tooltip=\"control\"];\n",
                 def.robots[e.from].id, def.robots[e.to].id, e.weight);
   std::printf("}\n");
@@ -129,14 +181,16 @@ CommandAction addGraphCommand(CLI::App& app) {
   graph->add_option("scenario", args->scenario, "Scenario TOML file")->required()->check(CLI::ExistingFile);
   graph->add_option("--set", args->overrides, "Override a scenario value: key.path=value (repeatable)");
   graph->add_flag("--dot", args->dot, "Print the graphs in Graphviz DOT instead");
+  graph->add_option("--at", args->at, "Show the effective graphs at this time (s), with the faults active then")
+      ->check(CLI::NonNegativeNumber);
   return [args] {
     auto scenario = loadAndReport(args->scenario, args->overrides);
     if (!scenario) return kExitBadInput;
     if (args->dot) {
-      printDot(*scenario);
+      printDot(*scenario, args->at);
       return kExitOk;
     }
-    return printReport(*scenario);
+    return printReport(*scenario, args->at);
   };
 }
 

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   add(addRunCommand);
   add(addValidateCommand);
   add(addGraphCommand);
+  add(addPlotCommand);
 
   try {
     app.parse(argc, argv);

@@ -1,5 +1,8 @@
 // formsim run: one scenario, headless, with its outputs.
 #include "cli_support.hpp"
+#if FORMSIM_HAVE_RENDER
+#include "recording.hpp"
+#endif
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
@@ -12,6 +15,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <tuple>
 
 namespace formsim::app {
 
@@ -28,6 +32,11 @@ struct RunArguments {
   double duration = -1.0;
   bool quiet = false;
   bool digest = false;
+  std::string framesDir;
+  std::string videoFile;
+  std::string size;
+  double fps = 0.0;
+  bool overwrite = false;
 };
 
 void printSummaryTable(const scenarios::ScenarioDef& scenario, const engine::Simulation& sim,
@@ -58,7 +67,37 @@ int runScenario(const RunArguments& args) {
 
   const std::string outDir = args.outDir.empty() ? "runs/" + scenario->name : args.outDir;
   scenarios::ScenarioRunner runner(*scenario);
+  std::pair<int, int> size{0, 0};
+  if (!args.size.empty()) {
+    const auto parsed = parseSize(args.size);
+    if (!parsed) {
+      std::cerr << "formsim run: --size: expected WIDTHxHEIGHT such as 1280x720, got \"" << args.size << "\"\n";
+      return kExitBadInput;
+    }
+    size = *parsed;
+  }
+#if FORMSIM_HAVE_RENDER
+  RecordingRequest request{args.framesDir, args.videoFile, size.first, size.second, args.fps, args.overwrite};
+  std::unique_ptr<Recording> recording;
+  if (request.wanted()) {
+    recording = std::make_unique<Recording>(*scenario, runner, request);
+    std::string error;
+    if (!recording->open(error)) {
+      std::cerr << "formsim run: " << error << "\n";
+      return kExitFailure;
+    }
+  }
+#else
+  if (!args.framesDir.empty() || !args.videoFile.empty()) {
+    std::cerr << "formsim run: --frames and --video need the renderer, and this formsim was built without it "
+                 "(FORMSIM_BUILD_RENDER=OFF)\n";
+    return kExitBadInput;
+  }
+#endif
   scenarios::RunOptions options;
+#if FORMSIM_HAVE_RENDER
+  options.observer = recording.get();
+#endif
   options.outDir = outDir;
   options.stop = &gStopRequested;
   options.warnings = warnings;
@@ -66,6 +105,21 @@ int runScenario(const RunArguments& args) {
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
   const scenarios::RunReport report = runner.run(options);
+#if FORMSIM_HAVE_RENDER
+  if (recording) {
+    std::string error;
+    if (!report.completed) {
+      recording->abort();
+    } else if (!recording->finish(error)) {
+      std::cerr << "formsim run: " << error << "; the run's other outputs are in " << outDir << "\n";
+      return kExitFailure;
+    } else if (!args.quiet) {
+      std::printf("  %lld frames%s%s%s%s\n", static_cast<long long>(recording->frames()),
+                  request.framesDir.empty() ? "" : " in ", request.framesDir.c_str(),
+                  request.videoFile.empty() ? "" : ", video ", request.videoFile.c_str());
+    }
+  }
+#endif
   if (!report.completed) {
     std::cerr << "formsim run: " << args.scenario << ": " << report.error << "; no outputs were written\n";
     return gStopRequested.load() ? kExitInterrupted : kExitFailure;
@@ -92,6 +146,11 @@ CommandAction addRunCommand(CLI::App& app) {
       ->allow_extra_args(false);
   run->add_flag("--quiet,-q", args->quiet, "Print nothing but errors");
   run->add_flag("--digest", args->digest, "Print the digest of the recorded results");
+  run->add_option("--frames", args->framesDir, "Write PNG frames DIR/frame_000000.png, ... (off screen)");
+  run->add_option("--video", args->videoFile, "Write an mp4 video (needs ffmpeg)");
+  run->add_option("--size", args->size, "Frame size WIDTHxHEIGHT (default: [render], 1280x720)");
+  run->add_option("--fps", args->fps, "Frames per simulated second (default: [render], 30)")->check(CLI::PositiveNumber);
+  run->add_flag("--overwrite", args->overwrite, "Replace existing frames or video");
   return [args] { return runScenario(*args); };
 }
 

@@ -6,3 +6,12 @@ target_link_libraries(formsim_bench_scenes PUBLIC formsim_engine)
 
 add_executable(formsim_step_bench step_bench.cpp)
 target_link_libraries(formsim_step_bench PRIVATE formsim_bench_scenes benchmark::benchmark)
+
+# Renderer throughput (render_bench.cpp): drawing, PNG encoding, frames/s to PNG and mp4.
+if(TARGET formsim_render)
+  add_executable(formsim_render_bench render_bench.cpp)
+  target_link_libraries(formsim_render_bench PRIVATE formsim_render benchmark::benchmark)
+endif()
+
+add_executable(formsim_fault_bench fault_bench.cpp)
+target_link_libraries(formsim_fault_bench PRIVATE formsim_bench_scenes formsim_faults benchmark::benchmark)

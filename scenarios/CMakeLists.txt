@@ -35,3 +35,6 @@ target_link_libraries(formsim_scenarios PRIVATE nlohmann_json::nlohmann_json)
 
 # [[faults]] and [recovery].
 target_sources(formsim_scenarios PRIVATE src/read_faults.cpp)
+
+# [render]
+target_sources(formsim_scenarios PRIVATE src/read_render.cpp)

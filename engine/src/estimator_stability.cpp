@@ -8,8 +8,27 @@ namespace formsim::engine {
 
 std::optional<double> estimatorSpectralRadius(const Digraph& graph, std::span<const Role> roles, double gamma,
                                               double period, IsolatedPolicy isolated) {
-  const int n = graph.nodeCount();
+  const std::vector<char> all(static_cast<std::size_t>(graph.nodeCount()), 1);
+  return estimatorSpectralRadius(graph, roles, all, gamma, period, isolated);
+}
+
+std::optional<double> estimatorSpectralRadius(const Digraph& full, std::span<const Role> fullRoles,
+                                              std::span<const char> active, double gamma, double period,
+                                              IsolatedPolicy isolated) {
+  // Renumber the active robots 0..n-1 and keep only the links between them.
+  std::vector<int> index(static_cast<std::size_t>(full.nodeCount()), -1);
+  std::vector<Role> roles;
+  for (int i = 0; i < full.nodeCount(); ++i) {
+    if (!active[i]) continue;
+    index[i] = static_cast<int>(roles.size());
+    roles.push_back(fullRoles[i]);
+  }
+  const int n = static_cast<int>(roles.size());
   if (n > kMaxStabilityCheckRobots) return std::nullopt;
+  if (n == 0) return 0.0;
+  Digraph graph(n);
+  for (const Edge& e : full.edges())
+    if (index[e.from] >= 0 && index[e.to] >= 0) graph.addEdge(index[e.from], index[e.to], e.weight);
   // Row i of Mr and Mx: the weights eq. 3 gives to neighbours' rates and to the estimates.
   Eigen::MatrixXd mr = Eigen::MatrixXd::Zero(n, n), mx = Eigen::MatrixXd::Zero(n, n);
   for (int i = 0; i < n; ++i) {

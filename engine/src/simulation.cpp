@@ -3,6 +3,7 @@
 #include <formsim/engine/controller.hpp>
 #include <formsim/engine/drive_train.hpp>
 #include <formsim/engine/estimator.hpp>
+#include <formsim/engine/estimator_stability.hpp>
 #include <formsim/engine/feedback_linearisation.hpp>
 #include <formsim/engine/odometry.hpp>
 #include <formsim/engine/physics_world.hpp>
@@ -218,6 +219,10 @@ void Simulation::State::refreshTopology() {
     if (isLeader[i] && isActive[i]) event.leaderIds.push_back(def.robots[i].id);
   event.estimationEdges = estimationEdges;
   event.controlEdges = controlEdges;
+  std::vector<Role> roles(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) roles[i] = robots[i].role;
+  event.estimatorSpectralRadius =
+      estimatorSpectralRadius(usable, roles, isActive, def.gamma, period(), def.isolated).value_or(-1.0);
   events.push_back(std::move(event));
 }
 

@@ -63,7 +63,7 @@ TEST(RunOutputs, SameScenarioTwiceIsByteIdentical) {
 TEST(RunOutputs, GoldenDigestOfPaperCase1) {
   const auto report = formsim::scenarios::ScenarioRunner(loadCase1()).run({});
   ASSERT_TRUE(report.completed);
-  EXPECT_EQ(report.digest, "GOLDEN_CASE1_DIGEST");
+  EXPECT_EQ(report.digest, "be2b3f9104eff18a");
 }
 
 TEST(RunOutputs, SummaryHasTheDocumentedKeys) {

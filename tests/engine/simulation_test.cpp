@@ -103,7 +103,7 @@ TEST(Simulation, TwoRunsAreBitIdentical) {
 // every one of the 1200 samples. It is tied to Box2D 2.4.1 (float) and to this compiler's
 // floating point (GCC 12.2, x86-64 SSE2, no fast-math), and to the engine's arithmetic:
 // any change to the drive train, the estimator or the controller changes it.
-constexpr std::uint64_t kCase1Digest = 0xbdc6953064d5e258ULL;
+constexpr std::uint64_t kCase1Digest = 0xdbf143aaab8d7a78ULL;
 
 TEST(Simulation, GoldenDigestOfCase1) {
   Simulation sim(testscenes::paperCase1());

@@ -24,5 +24,10 @@ inline constexpr int kMaxStabilityCheckRobots = 300;
 /// is larger than kMaxStabilityCheckRobots.
 std::optional<double> estimatorSpectralRadius(const Digraph& graph, std::span<const Role> roles, double gamma,
                                               double period, IsolatedPolicy isolated);
+/// The same over the active robots only (`active` has one flag per robot): robots out of
+/// the team, and their links, are left out.
+std::optional<double> estimatorSpectralRadius(const Digraph& graph, std::span<const Role> roles,
+                                              std::span<const char> active, double gamma, double period,
+                                              IsolatedPolicy isolated);
 
 }  // namespace formsim::engine

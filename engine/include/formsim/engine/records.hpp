@@ -58,6 +58,9 @@ struct SimEvent {
   std::vector<int> leaderIds;      ///< kTopology: the leaders now
   int estimationEdges = 0;         ///< kTopology: usable edges now
   int controlEdges = 0;
+  /// kTopology: spectral radius of the sampled estimator on the usable graph (below 1:
+  /// it converges); negative when the team is too large to check.
+  double estimatorSpectralRadius = -1.0;
 };
 
 }  // namespace formsim::engine

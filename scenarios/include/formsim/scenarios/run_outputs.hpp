@@ -33,6 +33,8 @@ std::string timeseriesHeader();
 std::string eventLine(const engine::SimEvent& event);
 /// {"t":0,"sample":0,"type":"warning","message":...}
 std::string warningEventLine(const std::string& message);
+/// Shortest text that reads back to the same double (deterministic, JSON-valid).
+std::string shortestNumber(double value);
 /// `text` as a JSON string literal, quotes included.
 std::string jsonString(const std::string& text);
 

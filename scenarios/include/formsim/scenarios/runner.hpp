@@ -43,6 +43,9 @@ class ScenarioRunner {
 
   engine::Simulation& simulation();
   const faults::FaultScheduler& faultScheduler() const;
+  /// Puts the simulation, unrun, in the structural state the faults give it at time `t`
+  /// (links, roles, robots present): what `formsim graph --at` shows.
+  void applyFaultStructureAt(double t);
   /// Runs to the end of the scenario's duration and writes the outputs.
   RunReport run(const RunOptions& options);
 

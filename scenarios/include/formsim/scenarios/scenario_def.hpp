@@ -16,6 +16,19 @@ struct OutputDef {
   int trailLength = 600;    ///< samples of hand-point history kept for drawing
 };
 
+/// [render]: how frames and videos of the scenario look (formsim run --frames/--video).
+struct RenderDef {
+  int width = 1280;                  ///< px
+  int height = 720;                  ///< px
+  double fps = 30.0;                 ///< frames per simulated second
+  bool followCamera = true;          ///< follow the team; false: the fixed view below
+  engine::Vec2 centre{0.0, 0.0};     ///< m, fixed view centre
+  double viewWidth = 4.0;            ///< m, fixed view width
+  double margin = 0.5;               ///< m, kept around the team by the follow camera
+  bool trails = true, edges = true, estimatedFrames = true, hud = true, chart = true, legend = true;
+  double trailSeconds = 10.0;        ///< s of hand-point trail
+};
+
 struct ScenarioDef {
   std::string name;         ///< [scenario] name, or the file's stem
   std::string description;
@@ -24,6 +37,7 @@ struct ScenarioDef {
   OutputDef output;
   std::vector<faults::FaultDef> faults;  ///< [[faults]], in file order
   faults::RecoveryDef recovery;          ///< [recovery]: how fault recovery is judged
+  RenderDef render;                      ///< [render]
   std::vector<std::string> overrides;  ///< the --set k=v applied, in order
 
   /// Index of the robot with this scenario id, or -1.

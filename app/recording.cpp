@@ -1,0 +1,88 @@
+#include "recording.hpp"
+
+#include <formsim/render/recorder.hpp>
+
+#include <cstdio>
+
+namespace formsim::app {
+
+struct Recording::Impl {
+  const scenarios::ScenarioDef& scenario;
+  const scenarios::ScenarioRunner& runner;
+  render::Recorder recorder;
+  engine::WorldSnapshot snapshot;
+  bool failed = false;
+
+  static render::RecorderSettings settingsFor(const scenarios::ScenarioDef& s, const RecordingRequest& r) {
+    render::RecorderSettings out;
+    const scenarios::RenderDef& look = s.render;
+    out.framesDir = r.framesDir;
+    out.videoFile = r.videoFile;
+    out.width = r.width > 0 ? r.width : look.width;
+    out.height = r.height > 0 ? r.height : look.height;
+    out.fps = r.fps > 0 ? r.fps : look.fps;
+    out.overwrite = r.overwrite;
+    out.camera.mode = look.followCamera ? render::CameraMode::kFollow : render::CameraMode::kFixed;
+    out.camera.centre = look.centre;
+    out.camera.width = look.viewWidth;
+    out.camera.margin = look.margin;
+    out.draw.trails = look.trails;
+    out.draw.edges = look.edges;
+    out.draw.estimatedFrames = look.estimatedFrames;
+    out.draw.hud = look.hud;
+    out.draw.chart = look.chart;
+    out.draw.legend = look.legend;
+    out.trailSeconds = look.trailSeconds;
+    return out;
+  }
+
+  Impl(const scenarios::ScenarioDef& s, const scenarios::ScenarioRunner& run, const RecordingRequest& r)
+      : scenario(s), runner(run), recorder(settingsFor(s, r)) {}
+
+  // The faults as the frames show them: what, on whom, when, and whether active now.
+  void fillFaults() {
+    snapshot.faults.clear();
+    const engine::SimulationDef& def = runner.simulation().def();
+    for (const faults::ScheduledFault& f : runner.faultScheduler().schedule()) {
+      engine::SnapshotFault out;
+      out.id = f.def.id;
+      out.kind = std::string(faults::faultKindName(f.def.kind));
+      out.tStart = f.tStart;
+      out.tEnd = f.tEnd;
+      out.active = f.active;
+      for (int r : f.robots) out.robotIds.push_back(def.robots[r].id);
+      snapshot.faults.push_back(std::move(out));
+    }
+  }
+};
+
+Recording::Recording(const scenarios::ScenarioDef& scenario, const scenarios::ScenarioRunner& runner,
+                     const RecordingRequest& request)
+    : impl_(std::make_unique<Impl>(scenario, runner, request)) {}
+
+Recording::~Recording() = default;
+
+bool Recording::open(std::string& error) { return impl_->recorder.open(error); }
+
+void Recording::afterSample(const engine::Simulation& sim) {
+  if (impl_->failed || !impl_->recorder.wants(sim.lastRecord().t)) return;
+  sim.fillSnapshot(impl_->snapshot);
+  impl_->snapshot.scenarioName = impl_->scenario.name;
+  impl_->fillFaults();
+  if (!impl_->recorder.addFrame(impl_->snapshot)) impl_->failed = true;
+}
+
+bool Recording::finish(std::string& error) {
+  if (impl_->failed) {
+    error = impl_->recorder.error();
+    impl_->recorder.abort();
+    return false;
+  }
+  return impl_->recorder.finish(error);
+}
+
+void Recording::abort() { impl_->recorder.abort(); }
+
+std::int64_t Recording::frames() const { return impl_->recorder.frames(); }
+
+}  // namespace formsim::app

@@ -1,0 +1,40 @@
+#pragma once
+// Frames and video of a run: a SampleObserver that hands snapshots of the simulation to
+// the off-screen recorder at the scenario's frame rate.
+
+#include <formsim/scenarios/runner.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace formsim::app {
+
+struct RecordingRequest {
+  std::string framesDir;  ///< empty: no frames
+  std::string videoFile;  ///< empty: no video
+  int width = 0, height = 0;  ///< px; 0: the scenario's [render] size
+  double fps = 0.0;           ///< 0: the scenario's [render] fps
+  bool overwrite = false;
+  bool wanted() const { return !framesDir.empty() || !videoFile.empty(); }
+};
+
+class Recording : public scenarios::SampleObserver {
+ public:
+  Recording(const scenarios::ScenarioDef& scenario, const scenarios::ScenarioRunner& runner,
+            const RecordingRequest& request);
+  ~Recording() override;
+
+  bool open(std::string& error);
+  void afterSample(const engine::Simulation& sim) override;
+  /// Moves the frames and the video into place; false with `error` on failure.
+  bool finish(std::string& error);
+  void abort();
+  std::int64_t frames() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace formsim::app

@@ -198,7 +198,7 @@ void Simulation::State::refreshTopology() {
   const auto edges = def.estimationGraph.edges();
   for (std::size_t e = 0; e < edges.size(); ++e) {
     const Edge& edge = edges[e];
-    if (seams.estimationLinks[e].up && seams.robots[edge.from].sends && isActive[edge.from]) {
+    if (seams.estimationLinks[e].up && seams.robots[edge.from].sends && isActive[edge.from] && isActive[edge.to]) {
       usable.addEdge(edge.from, edge.to);
       ++estimationEdges;
     }
@@ -206,7 +206,9 @@ void Simulation::State::refreshTopology() {
   int controlEdges = 0;
   const auto controlList = def.controlGraph.edges();
   for (std::size_t e = 0; e < controlList.size(); ++e) {
-    if (seams.controlLinks[e].up && seams.robots[controlList[e].from].sends && isActive[controlList[e].from]) ++controlEdges;
+    if (seams.controlLinks[e].up && seams.robots[controlList[e].from].sends && isActive[controlList[e].from] &&
+        isActive[controlList[e].to])
+      ++controlEdges;
   }
   reachability = checkLeaderSpanningTree(usable, isLeader, isActive);
   SimEvent event;
@@ -447,6 +449,13 @@ void Simulation::setRole(int robotIndex, Role role) {
 
 void Simulation::overrideReference(const std::optional<ReferenceSample>& reference) {
   state_->referenceOverride = reference;
+}
+
+void Simulation::appendReferenceHold(const ReferenceHold& hold) {
+  State& s = *state_;
+  assert(hold.t + ReferenceTrajectory::kHoldTimeTolerance >= static_cast<double>(s.sample) * s.period());
+  s.trajectory.addHold(hold);
+  s.def.trajectory.holds = s.trajectory.def().holds;
 }
 
 Digraph Simulation::effectiveEstimationGraph() const {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <iterator>
 
 namespace formsim::engine {
 
@@ -12,6 +13,8 @@ constexpr double kAtRest = 1e-9;  // m/s: below this the direction of travel is 
 }
 
 ReferenceTrajectory::ReferenceTrajectory(const TrajectoryDef& def) : def_(def) {
+  std::stable_sort(def_.holds.begin(), def_.holds.end(),
+                   [](const ReferenceHold& a, const ReferenceHold& b) { return a.t < b.t; });
   if (def_.kind != TrajectoryKind::kWaypoints) return;
   knots_.push_back(def_.start);
   knots_.insert(knots_.end(), def_.waypoints.begin(), def_.waypoints.end());
@@ -99,7 +102,30 @@ ReferenceTrajectory::PathSample ReferenceTrajectory::path(double t) const {
   return {def_.start, Vec2::Zero(), Vec2::Zero()};
 }
 
+void ReferenceTrajectory::addHold(const ReferenceHold& hold) {
+  auto& holds = def_.holds;
+  if (!holds.empty() && holds.back().t == hold.t) {
+    holds.back() = hold;
+    return;
+  }
+  const auto after = std::upper_bound(holds.begin(), holds.end(), hold.t,
+                                      [](double t, const ReferenceHold& h) { return t < h.t; });
+  holds.insert(after, hold);
+}
+
 ReferenceSample ReferenceTrajectory::at(double t) const {
+  // The hold in force is the last one whose time has come.
+  const auto after = std::upper_bound(def_.holds.begin(), def_.holds.end(), t + kHoldTimeTolerance,
+                                      [](double now, const ReferenceHold& h) { return now < h.t; });
+  if (after == def_.holds.begin() || std::prev(after)->release) return baseAt(t);
+  const ReferenceHold& hold = *std::prev(after);
+  ReferenceSample out;
+  out.xi.head<2>() = hold.position;
+  out.xi.z() = wrapAngle(hold.theta);
+  return out;
+}
+
+ReferenceSample ReferenceTrajectory::baseAt(double t) const {
   const PathSample p = path(t);
   ReferenceSample out;
   out.xi.head<2>() = p.position;

@@ -37,7 +37,7 @@ FaultOutcome TeamHistory::outcome(const ScheduledFault& fault, const RecoveryDef
   // window and the time until the team recovered; a permanent fault's whole horizon.
   const bool permanent = fault.tEnd < 0;
   const std::size_t windowEnd =
-      confirmed && !permanent ? std::min(horizon, std::max(recovered + 1, reference)) : horizon;
+      confirmed && !permanent ? std::min(horizon, std::max(recovered, reference)) : horizon;
   for (std::size_t k = start; k < windowEnd; ++k) {
     out.peakFormationError = std::max(out.peakFormationError, team_[k].formationError);
     out.peakEstimationError = std::max(out.peakEstimationError, team_[k].estimationError);

@@ -40,23 +40,64 @@ FaultScheduler::FaultScheduler(const engine::SimulationDef& def, std::vector<Fau
   for (std::size_t e = 0; e < controlEdges_.size(); ++e)
     controlIndex_[{controlEdges_[e].from, controlEdges_[e].to}] = static_cast<int>(e);
 
-  const double period = def.controllerPeriod();
-  for (std::size_t f = 0; f < faults.size(); ++f) {
-    ScheduledFault s;
-    s.def = std::move(faults[f]);
-    // Each fault draws from streams of its own, keyed by its position in the file, so
-    // adding a fault never changes another fault's draws.
-    engine::Random timing = engine::Random::stream(def.seed, engine::StreamPurpose::kFaultSchedule, f);
-    s.stream = engine::Random::stream(def.seed, engine::StreamPurpose::kFaultSignal, f);
-    s.targetStream = engine::Random::stream(def.seed, engine::StreamPurpose::kFaultTargets, f);
-    s.startSample = toSamples(drawTime(s.def.at, timing), period);
-    s.tStart = static_cast<double>(s.startSample) * period;
-    if (s.def.duration) {
-      s.endSample = s.startSample + std::max<std::int64_t>(1, toSamples(drawTime(*s.def.duration, timing), period));
-      s.tEnd = static_cast<double>(s.endSample) * period;
-    }
-    faults_.push_back(std::move(s));
+  for (std::size_t f = 0; f < faults.size(); ++f) faults_.push_back(makeScheduled(std::move(faults[f]), f));
+}
+
+ScheduledFault FaultScheduler::makeScheduled(FaultDef def, std::size_t index) const {
+  const double period = def_.controllerPeriod();
+  ScheduledFault s;
+  s.def = std::move(def);
+  // Each fault draws from streams of its own, keyed by its position in the file, so
+  // adding a fault never changes another fault's draws.
+  engine::Random timing = engine::Random::stream(def_.seed, engine::StreamPurpose::kFaultSchedule, index);
+  s.stream = engine::Random::stream(def_.seed, engine::StreamPurpose::kFaultSignal, index);
+  s.targetStream = engine::Random::stream(def_.seed, engine::StreamPurpose::kFaultTargets, index);
+  s.startSample = toSamples(drawTime(s.def.at, timing), period);
+  s.tStart = static_cast<double>(s.startSample) * period;
+  if (s.def.duration) {
+    s.endSample = s.startSample + std::max<std::int64_t>(1, toSamples(drawTime(*s.def.duration, timing), period));
+    s.tEnd = static_cast<double>(s.endSample) * period;
   }
+  return s;
+}
+
+std::size_t FaultScheduler::addLiveFault(FaultDef def, std::int64_t startSample) {
+  const double period = def_.controllerPeriod();
+  def.at = TimeSpec{static_cast<double>(startSample) * period};
+  if (def.kind == FaultKind::kCommDelay) {
+    // The history the simulation was built with bounds the delay it can deliver.
+    const double longest = static_cast<double>(def_.messageHistory - 1) * period;
+    def.delay = std::min(def.delay, longest);
+    def.jitter = std::min(def.jitter, std::max(0.0, longest - def.delay));
+  }
+  // Pending events point into faults_; keep them valid across a reallocation.
+  std::vector<std::size_t> pending;
+  for (const FaultEvent& e : events_) pending.push_back(static_cast<std::size_t>(e.fault - faults_.data()));
+  const std::size_t index = faults_.size();
+  faults_.push_back(makeScheduled(std::move(def), index));
+  for (std::size_t i = 0; i < events_.size(); ++i) events_[i].fault = &faults_[pending[i]];
+  ScheduledFault& f = faults_.back();
+  assert(f.startSample == startSample);
+  nextChange_ = std::min(nextChange_, f.startSample);
+  return index;
+}
+
+void FaultScheduler::endFault(std::size_t index, std::int64_t endSample) {
+  assert(index < faults_.size());
+  ScheduledFault& f = faults_[index];
+  if (f.endSample >= 0 && f.endSample <= endSample) return;  // it ends by then anyway
+  const double period = def_.controllerPeriod();
+  if (!f.active && f.startSample >= endSample) {
+    // It never started: cancelled, its end set to its start so that it never will.
+    f.endSample = f.startSample;
+    f.tEnd = f.tStart;
+    f.def.duration = TimeSpec{0.0};
+    return;
+  }
+  f.endSample = endSample;
+  f.tEnd = static_cast<double>(f.endSample) * period;
+  f.def.duration = TimeSpec{static_cast<double>(f.endSample - f.startSample) * period};
+  nextChange_ = std::min(nextChange_, f.endSample);
 }
 
 int FaultScheduler::requiredMessageHistory(const engine::SimulationDef& def, const std::vector<FaultDef>& faults) {
@@ -64,7 +105,7 @@ int FaultScheduler::requiredMessageHistory(const engine::SimulationDef& def, con
   for (const FaultDef& f : faults) {
     if (f.kind != FaultKind::kCommDelay) continue;
     const double period = def.controllerPeriod();
-    longest = std::max(longest, toSamples(f.delay, period) + static_cast<std::int64_t>(std::ceil(f.jitter / period - 1e-9)));
+    longest = std::max(longest, toSamples(f.delay, period) + static_cast<std::int64_t>(std::floor(f.jitter / period + 1e-9)));
   }
   return static_cast<int>(longest) + 1;
 }
@@ -130,7 +171,10 @@ void FaultScheduler::resolveTargets(ScheduledFault& fault, const engine::Simulat
         robots = robotsWhere([&](int i) { return sim.role(i) != Role::kLeader; });
         break;
       case TargetSpec::Kind::kRandom: {
-        std::vector<int> pool = robotsWhere([](int) { return true; });
+        std::vector<int> pool;
+        const bool joining = fault.def.kind == FaultKind::kRobotJoin;
+        for (int i = 0; i < n; ++i)
+          if (sim.seams().robots[i].present != joining) pool.push_back(i);
         // A partial Fisher-Yates shuffle with the fault's own stream.
         const int count = std::min<int>(t.count, static_cast<int>(pool.size()));
         for (int k = 0; k < count; ++k) {
@@ -235,7 +279,8 @@ void FaultScheduler::applyStructure(engine::Simulation& sim) {
         for (int r : f.robots) roles[r] = Role::kLeader;
         break;
       case FaultKind::kLeaderRemove:
-        for (int r : f.robots) roles[r] = d.followerKind;
+        for (int r : f.robots)
+          if (roles[r] == Role::kLeader) roles[r] = d.followerKind;
         break;
       case FaultKind::kCommDelay: {
         const int delay = static_cast<int>(toSamples(d.delay, def_.controllerPeriod()));
@@ -277,6 +322,12 @@ void FaultScheduler::applyStructure(engine::Simulation& sim) {
   }
   for (int i = 0; i < n; ++i)
     if (sim.role(i) != roles[i]) sim.setRole(i, roles[i]);
+  structuralSentError_.clear();
+  for (const auto& r : seams.robots) structuralSentError_.push_back(r.sentEstimateError);
+  structuralEstimationDelay_.clear();
+  for (const auto& l : seams.estimationLinks) structuralEstimationDelay_.push_back(l.delaySamples);
+  structuralControlDelay_.clear();
+  for (const auto& l : seams.controlLinks) structuralControlDelay_.push_back(l.delaySamples);
   seams.topologyChanged = true;
 }
 
@@ -290,6 +341,11 @@ void FaultScheduler::applySampleEffects(engine::Simulation& sim) {
     if (f.def.kind == FaultKind::kLinkDropout) {
       for (int e : f.estimationLinks) seams.estimationLinks[e].lostNow = false;
       for (int e : f.controlLinks) seams.controlLinks[e].lostNow = false;
+    } else if (f.def.kind == FaultKind::kCommDelay) {
+      for (int e : f.estimationLinks) seams.estimationLinks[e].delaySamples = structuralEstimationDelay_[e];
+      for (int e : f.controlLinks) seams.controlLinks[e].delaySamples = structuralControlDelay_[e];
+    } else if (f.def.kind == FaultKind::kByzantineLeader) {
+      for (int r : f.robots) seams.robots[r].sentEstimateError = structuralSentError_[r];
     }
   }
   for (int index : stochastic_) {
@@ -313,16 +369,16 @@ void FaultScheduler::applySampleEffects(engine::Simulation& sim) {
       for (int e : f.controlLinks) draw(seams.controlLinks[e]);
     } else if (d.kind == FaultKind::kCommDelay) {
       const int base = static_cast<int>(toSamples(d.delay, period));
-      const std::uint64_t spread = static_cast<std::uint64_t>(std::ceil(d.jitter / period - 1e-9)) + 1;
-      auto jitter = [&](engine::LinkSeam& link) { link.delaySamples = base + static_cast<int>(f.stream.below(spread)); };
+      const std::uint64_t spread = static_cast<std::uint64_t>(std::floor(d.jitter / period + 1e-9)) + 1;
+      auto jitter = [&](engine::LinkSeam& link) { link.delaySamples = std::max(link.delaySamples, base + static_cast<int>(f.stream.below(spread))); };
       for (int e : f.estimationLinks) jitter(seams.estimationLinks[e]);
       for (int e : f.controlLinks) jitter(seams.controlLinks[e]);
     } else if (d.kind == FaultKind::kByzantineLeader) {
       for (int r : f.robots) {
         if (d.signal == SignalMode::kRamp) {
-          seams.robots[r].sentEstimateError = d.value * (static_cast<double>(sim.sample()) * period - f.tStart);
+          seams.robots[r].sentEstimateError += d.value * (static_cast<double>(sim.sample()) * period - f.tStart);
         } else {
-          seams.robots[r].sentEstimateError = {f.stream.normal() * d.value.x(), f.stream.normal() * d.value.y(),
+          seams.robots[r].sentEstimateError += engine::FormationState{f.stream.normal() * d.value.x(), f.stream.normal() * d.value.y(),
                                                f.stream.normal() * d.value.z()};
         }
       }
@@ -361,8 +417,10 @@ void FaultScheduler::beforeSample(engine::Simulation& sim) {
 }
 
 void FaultScheduler::applyStructureAt(engine::Simulation& sim, std::int64_t sample) {
-  for (ScheduledFault& f : faults_) {
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    ScheduledFault& f = faults_[i];
     f.active = f.startSample <= sample && (f.endSample < 0 || f.endSample > sample);
+    f.targetStream = engine::Random::stream(def_.seed, engine::StreamPurpose::kFaultTargets, i);
     if (f.active) resolveTargets(f, sim);
   }
   applyStructure(sim);

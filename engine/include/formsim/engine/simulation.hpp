@@ -60,6 +60,11 @@ class Simulation {
   /// Moves the leaders' reference (the interactive window drags it); the trajectory's
   /// sample at the current time is replaced by this state and a zero rate.
   void overrideReference(const std::optional<ReferenceSample>& reference);
+  /// Adds a hold of the reference (trajectory.hpp) that takes effect at the first sample
+  /// at or after hold.t, which must not be before the next sample, sample() * T: the
+  /// window holds xi_d where the user drags it. The hold joins def().trajectory.holds, so
+  /// a scenario that lists the same holds replays the run exactly.
+  void appendReferenceHold(const ReferenceHold& hold);
 
   /// The current estimation and control graphs with seams applied.
   Digraph effectiveEstimationGraph() const;

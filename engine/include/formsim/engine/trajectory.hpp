@@ -22,6 +22,18 @@ enum class OrientationMode {
   kTangent,  ///< theta_d follows the direction of travel (plus start_theta)
 };
 
+/// A hold of the reference: from time `t` on, xi_d stays at (position, theta) with zero
+/// rate, until the next hold. A hold with `release` gives the reference back to the base
+/// trajectory (at the base trajectory's state at that time). The interactive window adds
+/// one per controller sample while the reference is dragged; scenario files list them as
+/// [[trajectory.holds]]. Among holds with the same time, the last one listed counts.
+struct ReferenceHold {
+  double t = 0.0;              ///< s; takes effect at the first controller sample at or after t
+  Vec2 position{0.0, 0.0};     ///< m, the held virtual centre
+  double theta = 0.0;          ///< rad, the held orientation
+  bool release = false;        ///< true: resume the base trajectory (position, theta unused)
+};
+
 struct TrajectoryDef {
   TrajectoryKind kind = TrajectoryKind::kStatic;
   Vec2 start{0.0, 0.0};          ///< m, position of the virtual centre at t = 0
@@ -39,6 +51,7 @@ struct TrajectoryDef {
   bool loop = false;             ///< waypoints: return to the start and repeat
   OrientationMode orientation = OrientationMode::kRate;
   double rotationRate = 0.0;     ///< rad/s (rate mode)
+  std::vector<ReferenceHold> holds;  ///< applied in time order (stable: file order at equal times)
 };
 
 struct ReferenceSample {
@@ -49,8 +62,18 @@ struct ReferenceSample {
 class ReferenceTrajectory {
  public:
   explicit ReferenceTrajectory(const TrajectoryDef& def);
+  /// xi_d(t) and xidot_d(t), holds included.
   ReferenceSample at(double t) const;
+  /// The base trajectory alone, holds ignored.
+  ReferenceSample baseAt(double t) const;
   const TrajectoryDef& def() const { return def_; }
+  /// Adds a hold after those with an earlier or equal time; a hold at exactly the time
+  /// of the last one replaces it (at most one hold per instant).
+  void addHold(const ReferenceHold& hold);
+
+  /// s: a hold counts from sample times this far before its `t`, so that a time written
+  /// in decimal (12.35) matches the sample k * T it was taken at.
+  static constexpr double kHoldTimeTolerance = 1e-9;
 
  private:
   struct PathSample {

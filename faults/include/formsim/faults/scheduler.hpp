@@ -30,6 +30,9 @@ struct ScheduledFault {
   std::vector<char> burstBad;          ///< Gilbert-Elliott state per link (estimation, then control)
   engine::Random stream;               ///< per-sample draws (loss, jitter, noise)
   engine::Random targetStream;         ///< "random:N" draws
+
+  /// Ended before it started (FaultScheduler::endFault): it never takes effect.
+  bool cancelled() const { return endSample == startSample; }
 };
 
 struct FaultEvent {
@@ -51,10 +54,25 @@ class FaultScheduler : public engine::SampleHook {
   /// active, links, roles), without running anything: `formsim graph --at`.
   void applyStructureAt(engine::Simulation& sim, std::int64_t sample);
 
+  /// Adds a fault while the simulation runs (the interactive window's live actions). It
+  /// starts at `startSample`, which must not be before the next sample, sim.sample(); its
+  /// `at` is set to that time and `duration`, if any, counts from it. Its random streams
+  /// are keyed by its index, as a file's faults are by their position, so a scenario that
+  /// lists the same faults in the same order replays the run. Returns the index in
+  /// schedule(). A comm_delay longer than the simulation's message history is cut to it.
+  std::size_t addLiveFault(FaultDef def, std::int64_t startSample);
+  /// Ends fault `index` at `endSample` (not before the next sample), like addLiveFault at
+  /// a sample boundary: permanent faults get an end, longer ones are cut short, and one
+  /// that ends by then anyway is left alone. Its def.duration is updated to match. A fault
+  /// that has not started by `endSample` is cancelled instead: it never starts, and
+  /// ScheduledFault::cancelled() says so.
+  void endFault(std::size_t index, std::int64_t endSample);
+
   std::vector<FaultEvent> takeEvents();
   const std::vector<ScheduledFault>& schedule() const { return faults_; }
 
  private:
+  ScheduledFault makeScheduled(FaultDef def, std::size_t index) const;
   void resolveTargets(ScheduledFault& fault, const engine::Simulation& sim);
   void applyStructure(engine::Simulation& sim);
   void applySampleEffects(engine::Simulation& sim);
@@ -67,7 +85,9 @@ class FaultScheduler : public engine::SampleHook {
   std::vector<engine::Edge> controlEdges_;
   std::vector<int> stochastic_;   // indices of active faults with per-sample effects
   std::vector<FaultEvent> events_;
-  std::int64_t nextChange_ = 0;   // the next sample at which some fault starts or ends
+  std::int64_t nextChange_ = 0;
+  std::vector<engine::FormationState> structuralSentError_;
+  std::vector<int> structuralEstimationDelay_, structuralControlDelay_;   // the next sample at which some fault starts or ends
 };
 
 }  // namespace formsim::faults

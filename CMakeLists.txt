@@ -52,3 +52,37 @@ endif()
 if(FORMSIM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Installation: the libraries and their public headers, the formsim command (app/), the
+# shipped scenarios, and a CMake package: find_package(formsim) gives formsim::engine,
+# formsim::faults, formsim::scenarios (formsim::render when built), formsim::formsim and
+# formsim_add_scenario_tests. tests/install builds a project against it.
+include(CMakePackageConfigHelpers)
+set(FORMSIM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/formsim)
+set(formsimModules engine faults scenarios)
+if(TARGET formsim_render)
+  list(APPEND formsimModules render)
+endif()
+foreach(module IN LISTS formsimModules)
+  install(TARGETS formsim_${module} EXPORT formsimTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY ${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+install(EXPORT formsimTargets NAMESPACE formsim:: DESTINATION ${FORMSIM_INSTALL_CMAKEDIR})
+set(FORMSIM_PACKAGE_HAS_RENDER OFF)
+if(TARGET formsim_render)
+  set(FORMSIM_PACKAGE_HAS_RENDER ON)
+endif()
+configure_package_config_file(cmake/formsimConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/formsimConfig.cmake
+                              INSTALL_DESTINATION ${FORMSIM_INSTALL_CMAKEDIR} PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/formsimConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/formsimConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/formsimConfigVersion.cmake
+              cmake/FormsimScenarioTests.cmake
+        DESTINATION ${FORMSIM_INSTALL_CMAKEDIR})
+# The scenario library (paper/, faults/, examples/, sweeps/), without the module's code.
+install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/formsim/scenarios
+        FILES_MATCHING PATTERN "*.toml"
+        PATTERN "include" EXCLUDE PATTERN "src" EXCLUDE)

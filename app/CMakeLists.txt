@@ -14,5 +14,35 @@ if(TARGET formsim_render)
   target_sources(formsim PRIVATE recording.cpp)
   target_link_libraries(formsim PRIVATE formsim_render)
   target_compile_definitions(formsim PRIVATE FORMSIM_HAVE_RENDER=1)
+  # formsim play, when GLFW and Dear ImGui are found (app/play/CMakeLists.txt).
+  add_subdirectory(play)
+  if(TARGET formsim_play_window)
+    target_sources(formsim PRIVATE play/play_command.cpp)
+    target_link_libraries(formsim PRIVATE formsim_play_window)
+    target_compile_definitions(formsim PRIVATE FORMSIM_HAVE_PLAY=1)
+  endif()
 endif()
-install(TARGETS formsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# formsim check and formsim sweep (docs/expectations.md, docs/sweeps.md). The sweep's
+# robustness map is drawn with libpng and FreeType when both are found.
+target_sources(formsim PRIVATE
+  check_command.cpp
+  sweep_command.cpp
+  expectation_report.cpp
+  junit_report.cpp
+  pinned_digests.cpp
+  atomic_file.cpp
+  robustness_map.cpp
+)
+set_source_files_properties(pinned_digests.cpp PROPERTIES COMPILE_DEFINITIONS FORMSIM_BOX2D_VERSION="${box2d_VERSION}")
+find_package(PNG QUIET)
+find_package(Freetype QUIET)
+if(PNG_FOUND AND Freetype_FOUND)
+  target_link_libraries(formsim PRIVATE PNG::PNG Freetype::Freetype)
+  target_compile_definitions(formsim PRIVATE FORMSIM_HAVE_MAP=1 FORMSIM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+else()
+  message(STATUS "formsim: libpng or FreeType not found: `formsim sweep` will skip its robustness map")
+endif()
+
+set_target_properties(formsim PROPERTIES EXPORT_NAME formsim)
+install(TARGETS formsim EXPORT formsimTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

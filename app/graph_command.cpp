@@ -126,7 +126,7 @@ int printReport(const scenarios::ScenarioDef& s, double at) {
     std::printf("\n");
   }
   printSpectrum("Laplacian eigenvalues", engine::laplacianSpectrum(view.estimation));
-  if (const auto radius = engine::estimatorSpectralRadius(view.estimation, view.roles, def.gamma,
+  if (const auto radius = engine::estimatorSpectralRadius(view.estimation, view.roles, view.active, def.gamma,
                                                           def.controllerPeriod(), def.isolated)) {
     std::printf("  sampled estimator (gamma T = %.3g): spectral radius %.6f, %s\n", def.gamma * def.controllerPeriod(),
                 *radius,

@@ -25,7 +25,12 @@ int main(int argc, char** argv) {
   add(addRunCommand);
   add(addValidateCommand);
   add(addGraphCommand);
+  add(addCheckCommand);
+  add(addSweepCommand);
   add(addPlotCommand);
+#if FORMSIM_HAVE_PLAY
+  add(addPlayCommand);
+#endif
 
   try {
     app.parse(argc, argv);

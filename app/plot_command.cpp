@@ -42,7 +42,8 @@ CommandAction addPlotCommand(CLI::App& app) {
       }
       std::tie(settings.width, settings.height) = *size;
     }
-    const std::filesystem::path out = args->out.empty() ? std::filesystem::path(args->runDir) / "plot.png" : args->out;
+    const std::filesystem::path out =
+        args->out.empty() ? std::filesystem::path(args->runDir) / "plot.png" : std::filesystem::path(args->out);
     std::string error;
     if (!render::plotRun(args->runDir, out, error, settings)) {
       std::cerr << "formsim plot: " << error << "\n";

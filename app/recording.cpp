@@ -40,9 +40,8 @@ struct Recording::Impl {
       : scenario(s), runner(run), recorder(settingsFor(s, r)) {}
 
   // The faults as the frames show them: what, on whom, when, and whether active now.
-  void fillFaults() {
+  void fillFaults(const engine::SimulationDef& def) {
     snapshot.faults.clear();
-    const engine::SimulationDef& def = runner.simulation().def();
     for (const faults::ScheduledFault& f : runner.faultScheduler().schedule()) {
       engine::SnapshotFault out;
       out.id = f.def.id;
@@ -68,7 +67,7 @@ void Recording::afterSample(const engine::Simulation& sim) {
   if (impl_->failed || !impl_->recorder.wants(sim.lastRecord().t)) return;
   sim.fillSnapshot(impl_->snapshot);
   impl_->snapshot.scenarioName = impl_->scenario.name;
-  impl_->fillFaults();
+  impl_->fillFaults(sim.def());
   if (!impl_->recorder.addFrame(impl_->snapshot)) impl_->failed = true;
 }
 

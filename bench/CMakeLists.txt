@@ -15,3 +15,8 @@ endif()
 
 add_executable(formsim_fault_bench fault_bench.cpp)
 target_link_libraries(formsim_fault_bench PRIVATE formsim_bench_scenes formsim_faults benchmark::benchmark)
+
+# Sweep throughput, 1 vs 2 jobs (sweep_bench.cpp; run by hand, writes sweep_bench.csv).
+add_executable(formsim_sweep_bench sweep_bench.cpp)
+target_link_libraries(formsim_sweep_bench PRIVATE formsim_scenarios)
+target_compile_definitions(formsim_sweep_bench PRIVATE FORMSIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -39,7 +39,8 @@ struct Stage {
 
   Stage() {
     ::unsetenv("DISPLAY");
-    ok = context.create(kWidth, kHeight, error) && drawer.init(&OffscreenContext::procAddress, error);
+    ok = context.create(kWidth, kHeight, error) &&
+         drawer.init(&OffscreenContext::procAddress, error);
     SyntheticSceneOptions options;
     options.robots = 100;
     for (int k = 0; k < 30; ++k) {
@@ -91,7 +92,10 @@ void drawFrame(benchmark::State& state) {
   }
   report(state, state.iterations(), processCpuMs() - cpu0);
 }
-BENCHMARK(drawFrame)->Name("DrawFrame/1280x720/100robots")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(drawFrame)
+    ->Name("DrawFrame/1280x720/100robots")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void encodePngFrame(benchmark::State& state) {
   Stage& s = stage();
@@ -111,7 +115,10 @@ void encodePngFrame(benchmark::State& state) {
   report(state, state.iterations(), processCpuMs() - cpu0);
   state.SetLabel(std::to_string(bytes.size() / 1024) + " kB per frame");
 }
-BENCHMARK(encodePngFrame)->Name("EncodePng/1280x720/level1")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(encodePngFrame)
+    ->Name("EncodePng/1280x720/level1")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void framesToPng(benchmark::State& state) {
   Stage& s = stage();
@@ -147,7 +154,10 @@ void framesToPng(benchmark::State& state) {
   report(state, state.iterations() * kFramesPerRun, processCpuMs() - cpu0);
   std::filesystem::remove_all(dir);
 }
-BENCHMARK(framesToPng)->Name("EndToEnd/FrameWriter/fps")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(framesToPng)
+    ->Name("EndToEnd/FrameWriter/fps")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void framesToMp4(benchmark::State& state) {
   Stage& s = stage();
@@ -173,7 +183,9 @@ void framesToMp4(benchmark::State& state) {
       state.SkipWithError(error.c_str());
       return;
     }
-    for (int k = 0; k < kFramesPerRun; ++k) video.push(s.drawFrame(static_cast<std::size_t>(k)), 1, error);
+    for (int k = 0; k < kFramesPerRun; ++k) {
+      video.push(s.drawFrame(static_cast<std::size_t>(k)), 1, error);
+    }
     if (!video.finish(error)) {
       state.SkipWithError(error.c_str());
       return;
@@ -183,7 +195,10 @@ void framesToMp4(benchmark::State& state) {
   report(state, state.iterations() * kFramesPerRun, processCpuMs() - cpu0);
   std::filesystem::remove(file);
 }
-BENCHMARK(framesToMp4)->Name("EndToEnd/VideoWriter/fps")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(framesToMp4)
+    ->Name("EndToEnd/VideoWriter/fps")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 
@@ -192,16 +207,28 @@ int main(int argc, char** argv) {
   std::vector<std::string> args(argv, argv + argc);
   const auto has = [&](const char* flag) {
     for (const auto& a : args) {
-      if (a.rfind(flag, 0) == 0) return true;
+      if (a.rfind(flag, 0) == 0) {
+        return true;
+      }
     }
     return false;
   };
-  if (!has("--benchmark_repetitions")) args.emplace_back("--benchmark_repetitions=5");
-  if (!has("--benchmark_report_aggregates_only")) args.emplace_back("--benchmark_report_aggregates_only=true");
-  if (!has("--benchmark_out=")) args.emplace_back("--benchmark_out=render_bench.csv");
-  if (!has("--benchmark_out_format")) args.emplace_back("--benchmark_out_format=csv");
+  if (!has("--benchmark_repetitions")) {
+    args.emplace_back("--benchmark_repetitions=5");
+  }
+  if (!has("--benchmark_report_aggregates_only")) {
+    args.emplace_back("--benchmark_report_aggregates_only=true");
+  }
+  if (!has("--benchmark_out=")) {
+    args.emplace_back("--benchmark_out=render_bench.csv");
+  }
+  if (!has("--benchmark_out_format")) {
+    args.emplace_back("--benchmark_out_format=csv");
+  }
   std::vector<char*> pointers;
-  for (auto& a : args) pointers.push_back(a.data());
+  for (auto& a : args) {
+    pointers.push_back(a.data());
+  }
   int count = static_cast<int>(pointers.size());
   benchmark::Initialize(&count, pointers.data());
   benchmark::RunSpecifiedBenchmarks();

@@ -1,11 +1,14 @@
 # formsim_add_scenario_tests(DIRECTORY dir [FORMSIM exe] [PREFIX name] [OUTPUT_DIR dir]
-#                            [EXCLUDE regex] [ARGS ...] [LABELS ...])
+#                            [EXCLUDE regex] [DIGESTS file] [ARGS ...] [LABELS ...])
 #
 # Registers every *.toml under DIRECTORY (recursively) as a CTest test that runs
-# `formsim run FILE --quiet` headless and fails when the run fails. A user's project can
-# do the same for its own scenarios after find_package(formsim).
+# `formsim check FILE` headless: the test fails when the run fails or any of the file's
+# [[expect]] entries fails (docs/expectations.md). With DIGESTS, it also fails when the
+# run's digest differs from the one pinned in that file (`formsim check --digests`).
+# ARGS go to every `formsim check` (e.g. --seeds 1..3, --set key=value). A user's project
+# can do the same for its own scenarios after find_package(formsim).
 function(formsim_add_scenario_tests)
-  cmake_parse_arguments(ARG "" "DIRECTORY;FORMSIM;PREFIX;OUTPUT_DIR;EXCLUDE" "ARGS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "DIRECTORY;FORMSIM;PREFIX;OUTPUT_DIR;EXCLUDE;DIGESTS" "ARGS;LABELS" ${ARGN})
   if(NOT ARG_DIRECTORY)
     message(FATAL_ERROR "formsim_add_scenario_tests: DIRECTORY is required")
   endif()
@@ -24,6 +27,10 @@ function(formsim_add_scenario_tests)
   if(NOT ARG_OUTPUT_DIR)
     set(ARG_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/scenario-runs")
   endif()
+  set(digestArgs "")
+  if(ARG_DIGESTS)
+    set(digestArgs --digests "${ARG_DIGESTS}")
+  endif()
   file(GLOB_RECURSE files CONFIGURE_DEPENDS "${ARG_DIRECTORY}/*.toml")
   list(SORT files)
   foreach(file IN LISTS files)
@@ -34,7 +41,8 @@ function(formsim_add_scenario_tests)
     string(REGEX REPLACE "\\.toml$" "" name "${relative}")
     string(REPLACE "/" "-" runDir "${name}")
     add_test(NAME "${ARG_PREFIX}/${name}"
-             COMMAND ${ARG_FORMSIM} run "${file}" --quiet --out "${ARG_OUTPUT_DIR}/${runDir}" ${ARG_ARGS})
+             COMMAND ${ARG_FORMSIM} check "${file}" --jobs 1 --out "${ARG_OUTPUT_DIR}/${runDir}"
+                     ${digestArgs} ${ARG_ARGS})
     set_tests_properties("${ARG_PREFIX}/${name}" PROPERTIES LABELS "scenario;${ARG_LABELS}" TIMEOUT 900)
   endforeach()
 endfunction()

@@ -38,3 +38,14 @@ target_sources(formsim_scenarios PRIVATE src/read_faults.cpp)
 
 # [render]
 target_sources(formsim_scenarios PRIVATE src/read_render.cpp)
+
+# [[expect]] (docs/expectations.md), parallel runs for `formsim check`, and sweeps.
+target_sources(formsim_scenarios PRIVATE
+  src/expectation.cpp
+  src/read_expectations.cpp
+  src/parallel_runs.cpp
+  src/sweep_def.cpp
+  src/sweep_results.cpp
+  src/sweep_runner.cpp
+)
+target_link_libraries(formsim_scenarios PUBLIC Threads::Threads)

@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
   libosmesa6-dev libfreetype-dev fonts-dejavu-core libpng-dev ffmpeg
+  parallel
+  libglfw3-dev libimgui-dev xvfb xauth
 )
 
 missing=()

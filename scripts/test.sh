@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Builds formsim and runs the whole test suite twice: a normal build, then one with
-# AddressSanitizer and UndefinedBehaviorSanitizer. Installs what is missing first.
+# Builds formsim and runs the whole test suite. Installs what is missing first.
+# With --sanitize it also builds and runs the suite with AddressSanitizer and
+# UndefinedBehaviorSanitizer (in build-sanitize/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -11,6 +12,8 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j"$jobs"
 echo "== tests (RelWithDebInfo)"
 ctest --test-dir build --output-on-failure -j"$jobs"
+
+[ "${1:-}" = "--sanitize" ] || exit 0
 
 echo "== build (AddressSanitizer + UndefinedBehaviorSanitizer)"
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFORMSIM_SANITIZE=ON \

@@ -10,10 +10,12 @@
 
 namespace formsim::scenarios {
 
-/// Every [[faults]] entry, each checked against the team and both graphs.
+/// Every [[faults]] entry, in file order, each checked against the team, both graphs and
+/// the run's times (`sim` is read: robots, graphs, duration, controller period, pose).
 std::vector<faults::FaultDef> readFaults(TableReader& root, const TeamIndex& team,
                                          const engine::SimulationDef& sim);
-/// [recovery]: the watched metric, its threshold and hold time.
-faults::RecoveryDef readRecovery(TableReader& table);
+/// [recovery]: the watched metric, its threshold and hold time. Warns when the table is
+/// written but the scenario has no fault to judge.
+faults::RecoveryDef readRecovery(TableReader& table, bool hasFaults);
 
 }  // namespace formsim::scenarios

@@ -4,18 +4,23 @@
 #include <formsim/scenarios/loader.hpp>
 
 #include "diagnostic_sink.hpp"
+#include "expectation_reader.hpp"
 #include "overrides.hpp"
 #include "fault_readers.hpp"
+#include "render_reader.hpp"
 #include "section_readers.hpp"
 
+#include <formsim/engine/estimator_stability.hpp>
 #include <formsim/engine/trajectory.hpp>
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace formsim::scenarios {
@@ -29,6 +34,49 @@ engine::FormationState referenceStart(const engine::TrajectoryDef& trajectory, b
     return engine::ReferenceTrajectory(trajectory).at(0.0).xi;
   }
   return engine::FormationState(trajectory.start.x(), trajectory.start.y(), trajectory.startTheta);
+}
+
+// The sampled estimator (rates one sample old, forward Euler) can diverge where the
+// continuous scheme converges, e.g. on bipartite bidirectional follower graphs: its error
+// iteration's spectral radius decides. Judged over the robots active at t = 0, like the
+// spanning tree. A radius of 1 is what a robot cut off from the leaders gives, so it is
+// news only when the spanning tree holds.
+void checkSampledEstimator(const engine::SimulationDef& sim, std::span<const char> isActive,
+                           bool spanningTree, const toml::source_region& graphWhere,
+                           DiagnosticSink& sink) {
+  constexpr double kTolerance = 1e-9;
+  std::vector<engine::Role> roles;
+  for (const engine::RobotDef& robot : sim.robots) roles.push_back(robot.role);
+  const std::optional<double> radius = engine::estimatorSpectralRadius(
+      sim.estimationGraph, roles, isActive, sim.gamma, sim.controllerPeriod(), sim.isolated);
+  if (!radius) {
+    return;  // too large a team to check
+  }
+  const bool diverges = *radius > 1.0 + kTolerance;
+  const bool marginal = !diverges && *radius >= 1.0 - kTolerance;
+  if (!diverges && !(marginal && spanningTree)) {
+    return;
+  }
+  char text[64];
+  // Four decimals say how far from 1 it is, unless they round it to 1.
+  std::snprintf(text, sizeof text, "%.4f", *radius);
+  if (diverges && std::string_view(text) == "1.0000") {
+    std::snprintf(text, sizeof text, "%.10f", *radius);
+  }
+  char gammaT[32];
+  std::snprintf(gammaT, sizeof gammaT, "%.3g", sim.gamma * sim.controllerPeriod());
+  const std::string facts = "spectral radius " + std::string(marginal ? "1" : text) +
+                            " (gamma T = " + gammaT + ")";
+  const std::string seeDocs = "; see docs/scenario-reference.md, 'Choosing graphs'";
+  if (diverges) {
+    sink.warning(graphWhere, "estimation.graph",
+                 "the sampled estimator diverges on this estimation graph: " + facts + seeDocs);
+  } else {
+    sink.warning(graphWhere, "estimation.graph",
+                 "the sampled estimator is marginally stable on this estimation graph: " + facts +
+                     ", so some estimation errors never decay although every robot hears from a "
+                     "leader" + seeDocs);
+  }
 }
 
 // The theory of SPEC section 2: estimates converge only when every robot hears, through
@@ -57,19 +105,19 @@ void checkLeaders(const engine::SimulationDef& sim, bool graphValid,
   }
   const engine::LeaderReachability reach =
       engine::checkLeaderSpanningTree(sim.estimationGraph, isLeader, isActive);
-  if (reach.spanningTree || reach.cutOff.empty()) {
-    return;
+  if (!reach.spanningTree && !reach.cutOff.empty()) {
+    std::string ids;
+    for (const int index : reach.cutOff) {
+      ids += (ids.empty() ? "" : ", ") + std::to_string(sim.robots[index].id);
+    }
+    const bool one = reach.cutOff.size() == 1;
+    sink.warning(graphWhere, "estimation.graph",
+                 "no directed spanning tree from the leaders: robot" +
+                     std::string(one ? " " : "s ") + ids + (one ? " hears" : " hear") +
+                     " from no leader, so " + (one ? "its estimate" : "their estimates") +
+                     " will not converge to the desired formation state");
   }
-  std::string ids;
-  for (const int index : reach.cutOff) {
-    ids += (ids.empty() ? "" : ", ") + std::to_string(sim.robots[index].id);
-  }
-  const bool one = reach.cutOff.size() == 1;
-  sink.warning(graphWhere, "estimation.graph",
-               "no directed spanning tree from the leaders: robot" + std::string(one ? " " : "s ") +
-                   ids + (one ? " hears" : " hear") + " from no leader, so " +
-                   (one ? "its estimate" : "their estimates") +
-                   " will not converge to the desired formation state");
+  checkSampledEstimator(sim, isActive, reach.spanningTree, graphWhere, sink);
 }
 
 ScenarioDef readScenario(toml::table& root, const std::string& sourceName,
@@ -162,7 +210,13 @@ ScenarioDef readScenario(toml::table& root, const std::string& sourceName,
   def.faults = readFaults(top, index, sim);
   {
     TableReader table(top.table("recovery"), "recovery", sink);
-    def.recovery = readRecovery(table);
+    def.recovery = readRecovery(table, top.has("faults"));
+    table.finish();
+  }
+  def.expectations = readExpectations(top, index, sim, def.faults, def.recovery);
+  {
+    TableReader table(top.table("render"), "render", sink);
+    def.render = readRender(table);
     table.finish();
   }
   top.finish();

@@ -1,13 +1,19 @@
-// Reader of [[faults]]: one table per fault, with the keys its kind takes. A key that
-// belongs to another kind is reported as such, so that a fault copied and edited from
-// another kind says what is left over.
+// Reader of [[faults]] and [recovery]: one table per fault, with the keys its kind takes.
+// A key that belongs to another kind is reported as such, so that a fault copied and
+// edited from another kind says what is left over. Checks that need the whole file (is
+// this robot a leader by the time the fault acts? does some robot_join bring it in?) run
+// once every fault has been read.
 #include "fault_readers.hpp"
 
 #include <formsim/engine/metrics.hpp>
 #include <formsim/scenarios/topology.hpp>
 
+#include "suggestions.hpp"
+
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -19,11 +25,14 @@ using faults::FaultDef;
 using faults::FaultKind;
 using faults::TargetSpec;
 
-// The keys each kind takes beyond the common ones (id, kind, at, duration, targets).
+constexpr std::string_view kCommonKeys[] = {"id", "kind", "at", "duration", "targets"};
+
+// The keys each kind takes beyond the common ones.
 const std::map<FaultKind, std::vector<std::string_view>>& kindKeys() {
   static const std::map<FaultKind, std::vector<std::string_view>> keys{
       {FaultKind::kRobotLoss, {"mode"}},
-      {FaultKind::kLinkDropout, {"graph", "mode", "probability", "p_fail", "p_recover", "symmetric"}},
+      {FaultKind::kLinkDropout,
+       {"graph", "mode", "probability", "p_fail", "p_recover", "symmetric"}},
       {FaultKind::kPartition, {"graph", "groups"}},
       {FaultKind::kLeaderSwitch, {"from", "to", "follower_kind"}},
       {FaultKind::kLeaderAdd, {}},
@@ -37,111 +46,116 @@ const std::map<FaultKind, std::vector<std::string_view>>& kindKeys() {
   return keys;
 }
 
-bool targetsLinks(FaultKind kind) { return kind == FaultKind::kLinkDropout || kind == FaultKind::kCommDelay; }
+std::string kindName(FaultKind kind) { return std::string(faults::faultKindName(kind)); }
+
+bool isLinkFault(FaultKind kind) {
+  return kind == FaultKind::kLinkDropout || kind == FaultKind::kCommDelay;
+}
+bool takesGraph(FaultKind kind) { return isLinkFault(kind) || kind == FaultKind::kPartition; }
 bool takesTargets(FaultKind kind) {
   return kind != FaultKind::kPartition && kind != FaultKind::kLeaderSwitch;
 }
+
+// Why `targets` may not be left out: left out, the scheduler takes every robot, which for
+// these kinds is not a fault anyone means (every robot a leader, or a liar). Empty for the
+// kinds where every robot, or every link, is a sensible default.
+std::string_view whyTargetsRequired(FaultKind kind) {
+  switch (kind) {
+    case FaultKind::kLeaderAdd:
+      return "the robots that become leaders";
+    case FaultKind::kByzantineLeader:
+      return "the robots that send wrong estimates";
+    case FaultKind::kRobotJoin:
+      return "the robots that join";
+    default:
+      return "";
+  }
+}
+
+std::string quote(std::string_view s) { return "\"" + std::string(s) + "\""; }
+
+std::string unknownRobotMessage(std::int64_t id, const TeamIndex& team) {
+  return "unknown robot id " + std::to_string(id) + " (robots are " + team.describeIds() + ")";
+}
+
+// The whole of `text` as a decimal integer.
+std::optional<int> parseWholeInt(std::string_view text) {
+  int value = 0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (result.ec != std::errc() || result.ptr != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+// Where a fault names a robot, for the checks that run after every fault is read.
+struct RobotSite {
+  int id = 0;
+  toml::source_region where;
+  std::string path;
+};
+
+struct ReadFault {
+  FaultDef def;
+  std::vector<RobotSite> robotTargets;  // the robot ids written in `targets`
+  bool selectorTargets = false;         // "leaders", "random:N", ... also in `targets`
+  std::optional<RobotSite> from;        // leader_switch
+  std::optional<RobotSite> to;
+};
 
 class FaultReader {
  public:
   FaultReader(TableReader& table, const TeamIndex& team, const engine::SimulationDef& sim)
       : table_(table), sink_(table.sink()), team_(team), sim_(sim) {}
 
-  FaultDef read(FaultKind kind) {
-    FaultDef f;
+  ReadFault read(FaultKind kind) {
+    FaultDef& f = out_.def;
     f.kind = kind;
-    f.sourceLine = static_cast<int>(table_.where().begin.line);
-    readTime("at", f.at, /*required=*/true);
+    f.sourceLine = sink_.locate(table_.where()).line;  // 0 for a fault made by --set
+    if (readTime("at", f.at, /*required=*/true)) warnIfAfterTheEnd(f.at);
     if (table_.has("duration")) {
       faults::TimeSpec duration;
-      if (readTime("duration", duration, false)) f.duration = duration;
+      if (readTime("duration", duration, /*required=*/false)) f.duration = duration;
     }
-    if (takesTargets(kind)) readTargets(f);
+    // The graph selection decides which edges a target may name; read it first.
+    if (takesGraph(kind)) readGraphSelection(f);
+    readTargets(f);
     switch (kind) {
       case FaultKind::kRobotLoss:
         table_.choice("mode", f.lossMode,
-                      {{"halt", faults::LossMode::kHalt}, {"silent", faults::LossMode::kSilent},
+                      {{"halt", faults::LossMode::kHalt},
+                       {"silent", faults::LossMode::kSilent},
                        {"frozen", faults::LossMode::kFrozen}});
         break;
       case FaultKind::kLinkDropout:
-        readGraphSelection(f);
-        table_.choice("mode", f.dropout,
-                      {{"window", faults::DropoutMode::kWindow}, {"bernoulli", faults::DropoutMode::kBernoulli},
-                       {"gilbert_elliott", faults::DropoutMode::kGilbertElliott}});
-        table_.number("probability", f.probability, kProbability);
-        table_.number("p_fail", f.pFail, kProbability);
-        table_.number("p_recover", f.pRecover, kProbability);
-        table_.boolean("symmetric", f.symmetric);
+        readDropout(f);
         break;
       case FaultKind::kPartition:
-        readGraphSelection(f);
         readGroups(f);
         break;
       case FaultKind::kLeaderSwitch:
-        readRobotKey("from", f.fromRobot);
-        readRobotKey("to", f.toRobot);
-        readFollowerKind(f);
-        if (f.fromRobot != 0 && f.fromRobot == f.toRobot)
-          sink_.error(table_.get("to")->source(), table_.pathOf("to"), "leadership must move to another robot");
+        readLeaderSwitch(f);
         break;
       case FaultKind::kLeaderRemove:
         readFollowerKind(f);
         break;
-      case FaultKind::kCommDelay: {
-        readGraphSelection(f);
-        table_.number("delay", f.delay, kNonNegative);
-        table_.number("jitter", f.jitter, kNonNegative);
-        table_.boolean("reorder", f.reorder);
-        table_.boolean("symmetric", f.symmetric);
-        const double samples = (f.delay + f.jitter) / sim_.controllerPeriod();
-        if (samples > kMaxDelaySamples) {
-          sink_.error(table_.where(), table_.pathOf("delay"),
-                      "delay + jitter is " + formatNumber(samples) + " controller samples; at most " +
-                          std::to_string(kMaxDelaySamples) + " are kept");
-        }
+      case FaultKind::kCommDelay:
+        readDelay(f);
         break;
-      }
       case FaultKind::kByzantineLeader:
-        table_.choice("mode", f.signal,
-                      {{"bias", faults::SignalMode::kBias}, {"ramp", faults::SignalMode::kRamp},
-                       {"noise", faults::SignalMode::kNoise}});
-        if (table_.require("value")) table_.vec3("value", f.value, "[x, y, theta]");
+        readByzantine(f);
         break;
-      case FaultKind::kSensor: {
-        const bool any = table_.has("bias") || table_.has("drift") || table_.has("noise") || table_.has("stuck");
-        table_.vec3("bias", f.bias, "[x, y, theta]");
-        table_.vec3("drift", f.drift, "[x, y, theta]");
-        if (table_.vec3("noise", f.noise, "[x, y, theta]") && f.noise.minCoeff() < 0)
-          sink_.error(table_.get("noise")->source(), table_.pathOf("noise"), "standard deviations must be >= 0");
-        table_.boolean("stuck", f.stuck);
-        if (!any) sink_.error(table_.where(), table_.path(), "a sensor fault needs bias, drift, noise or stuck");
+      case FaultKind::kSensor:
+        readSensor(f);
         break;
-      }
-      case FaultKind::kActuator: {
-        const bool any = table_.has("stuck") || table_.has("gain") || table_.has("top_speed");
-        table_.choice("wheel", f.wheel,
-                      {{"left", faults::WheelSelection::kLeft}, {"right", faults::WheelSelection::kRight},
-                       {"both", faults::WheelSelection::kBoth}});
-        table_.boolean("stuck", f.wheelStuck);
-        table_.number("gain", f.gain, kFraction);
-        table_.number("top_speed", f.topSpeed, kFraction);
-        if (!any) sink_.error(table_.where(), table_.path(), "an actuator fault needs stuck, gain or top_speed");
+      case FaultKind::kActuator:
+        readActuator(f);
         break;
-      }
       case FaultKind::kRobotJoin:
-        for (const TargetSpec& t : f.targets) {
-          if (t.kind != TargetSpec::Kind::kRobot) continue;
-          const auto index = team_.index(t.robotId);
-          if (index && sim_.robots[*index].active)
-            sink_.error(table_.get("targets")->source(), table_.pathOf("targets"),
-                        "robot " + std::to_string(t.robotId) + " is active from the start; a joining robot needs `active = false`");
-        }
-        if (f.targets.empty()) sink_.error(table_.where(), table_.path(), "robot_join needs `targets`: the robots that join");
+        checkJoiningRobots();
         break;
       case FaultKind::kLeaderAdd:
         break;
     }
-    return f;
+    return std::move(out_);
   }
 
  private:
@@ -149,6 +163,9 @@ class FaultReader {
   inline static const Bounds kProbability{.atLeast = 0.0, .atMost = 1.0};
   inline static const Bounds kFraction{.above = 0.0, .atMost = 1.0};
 
+  double period() const { return sim_.controllerPeriod(); }
+
+  // `at` or `duration`: seconds, or { uniform = [low, high] } drawn when the run starts.
   bool readTime(std::string_view key, faults::TimeSpec& out, bool required) {
     if (required && !table_.require(key)) return false;
     const toml::node* node = table_.get(key);
@@ -159,12 +176,16 @@ class FaultReader {
       TableReader reader(range, path, sink_);
       bool ok = false;
       if (reader.require("uniform")) {
-        if (auto pair = readNumberTuple(*reader.get("uniform"), reader.pathOf("uniform"), sink_, 2, "[low, high]")) {
+        const toml::node& uniform = *reader.get("uniform");
+        const std::string uniformPath = reader.pathOf("uniform");
+        if (auto pair = readNumberTuple(uniform, uniformPath, sink_, 2, "[low, high]")) {
           const double low = (*pair)[0], high = (*pair)[1];
-          const std::string problem = checkBounds(low, bounds);
-          if (!problem.empty() || high < low) {
-            sink_.error(reader.get("uniform")->source(), reader.pathOf("uniform"),
-                        !problem.empty() ? problem : "expected low <= high");
+          if (std::string problem = checkBounds(low, bounds); !problem.empty()) {
+            sink_.error(uniform.source(), uniformPath, "low " + problem);
+          } else if (high < low) {
+            sink_.error(uniform.source(), uniformPath,
+                        "expected [low, high] with low <= high, got [" + formatNumber(low) + ", " +
+                            formatNumber(high) + "]");
           } else {
             out = {low, true, low, high};
             ok = true;
@@ -175,7 +196,9 @@ class FaultReader {
       return ok;
     }
     if (!node->is_number()) {
-      sink_.error(node->source(), path, "expected seconds (a number) or { uniform = [low, high] }, got " + describeNode(*node));
+      sink_.error(
+          node->source(), path,
+          "expected seconds (a number) or { uniform = [low, high] }, got " + describeNode(*node));
       return false;
     }
     const auto value = readNumber(*node, path, sink_, bounds);
@@ -183,9 +206,21 @@ class FaultReader {
     return value.has_value();
   }
 
+  void warnIfAfterTheEnd(const faults::TimeSpec& at) {
+    const double earliest = at.random ? at.low : at.value;
+    if (earliest < sim_.duration) return;
+    const toml::node& node = *table_.get("at");
+    sink_.warning(node.source(), table_.pathOf("at"),
+                  std::string(at.random ? "the earliest start, " : "the start, ") +
+                      formatNumber(earliest) + " s, is not before the end of the run (" +
+                      "simulation.duration = " + formatNumber(sim_.duration) +
+                      " s): the fault never happens");
+  }
+
   void readGraphSelection(FaultDef& f) {
     table_.choice("graph", f.graph,
-                  {{"estimation", faults::GraphSelection::kEstimation}, {"control", faults::GraphSelection::kControl},
+                  {{"estimation", faults::GraphSelection::kEstimation},
+                   {"control", faults::GraphSelection::kControl},
                    {"both", faults::GraphSelection::kBoth}});
   }
 
@@ -194,150 +229,375 @@ class FaultReader {
                   {{"intelligent", engine::Role::kIntelligent}, {"simple", engine::Role::kSimple}});
   }
 
-  void readRobotKey(std::string_view key, int& out) {
-    if (!table_.require(key)) return;
+  // A required key holding one robot id.
+  std::optional<RobotSite> readRobotKey(std::string_view key, int& out) {
+    if (!table_.require(key)) return std::nullopt;
     int id = 0;
-    if (!table_.integer(key, id)) return;
+    if (!table_.integer(key, id)) return std::nullopt;
+    const toml::node& node = *table_.get(key);
     if (!team_.index(id)) {
-      sink_.error(table_.get(key)->source(), table_.pathOf(key),
-                  "unknown robot id " + std::to_string(id) + " (robots are " + team_.describeIds() + ")");
-      return;
+      sink_.error(node.source(), table_.pathOf(key), unknownRobotMessage(id, team_));
+      return std::nullopt;
     }
     out = id;
+    return RobotSite{id, node.source(), table_.pathOf(key)};
   }
 
-  bool edgeExists(const EdgeSpec& e, faults::GraphSelection graph) const {
-    const int from = *team_.index(e.from), to = *team_.index(e.to);
+  bool edgeExists(int fromId, int toId, faults::GraphSelection graph) const {
+    const int from = *team_.index(fromId), to = *team_.index(toId);
     const bool inEstimation = sim_.estimationGraph.hasEdge(from, to);
     const bool inControl = sim_.controlGraph.hasEdge(from, to);
     switch (graph) {
-      case faults::GraphSelection::kEstimation: return inEstimation;
-      case faults::GraphSelection::kControl: return inControl;
-      case faults::GraphSelection::kBoth: return inEstimation || inControl;
+      case faults::GraphSelection::kEstimation:
+        return inEstimation;
+      case faults::GraphSelection::kControl:
+        return inControl;
+      case faults::GraphSelection::kBoth:
+        return inEstimation || inControl;
     }
     return false;
   }
 
-  void readTargets(FaultDef& f) {
-    const toml::array* list = table_.array("targets");
-    if (!list) return;
-    // The graph selection decides which edges must exist; read it first.
-    if (targetsLinks(f.kind)) readGraphSelection(f);
-    const std::string listPath = table_.pathOf("targets");
-    const int teamSize = static_cast<int>(team_.ids.size());
-    for (std::size_t i = 0; i < list->size(); ++i) {
-      const toml::node& node = *list->get(i);
-      const std::string path = indexPath(listPath, i);
-      auto unknownRobot = [&](int id) {
-        sink_.error(node.source(), path, "unknown robot id " + std::to_string(id) + " (robots are " + team_.describeIds() + ")");
-      };
-      if (const auto* integer = node.as_integer()) {
-        const int id = static_cast<int>(integer->get());
-        if (!team_.index(id)) {
-          unknownRobot(id);
-          continue;
-        }
-        f.targets.push_back({TargetSpec::Kind::kRobot, id});
-        continue;
-      }
-      const auto* text = node.as_string();
-      if (!text) {
-        sink_.error(node.source(), path, "expected a robot id or a selector string, got " + describeNode(node));
-        continue;
-      }
-      const std::string s = text->get();
-      TargetSpec t;
-      if (s == "leaders") {
-        t.kind = TargetSpec::Kind::kLeaders;
-      } else if (s == "followers") {
-        t.kind = TargetSpec::Kind::kFollowers;
-      } else if (s == "all") {
-        t.kind = TargetSpec::Kind::kAll;
-      } else if (s.rfind("random:", 0) == 0) {
-        t.kind = TargetSpec::Kind::kRandom;
-        try {
-          t.count = std::stoi(s.substr(7));
-        } catch (...) {
-          t.count = 0;
-        }
-        if (t.count < 1 || t.count > teamSize) {
-          sink_.error(node.source(), path, "expected \"random:N\" with N in 1.." + std::to_string(teamSize) + ", got \"" + s + "\"");
-          continue;
-        }
-      } else if (s.rfind("robot:", 0) == 0) {
-        t.kind = TargetSpec::Kind::kRobotLinks;
-        int id = 0;
-        try {
-          id = std::stoi(s.substr(6));
-        } catch (...) {
-          sink_.error(node.source(), path, "expected \"robot:N\" with a robot id, got \"" + s + "\"");
-          continue;
-        }
-        if (!team_.index(id)) {
-          unknownRobot(id);
-          continue;
-        }
-        t.robotId = id;
-      } else if (auto edge = parseEdgeSpec(s)) {
-        if (!targetsLinks(f.kind)) {
-          sink_.error(node.source(), path, "an edge targets links, but " + std::string(faults::faultKindName(f.kind)) + " acts on robots");
-          continue;
-        }
-        if (!team_.index(edge->from) || !team_.index(edge->to)) {
-          unknownRobot(team_.index(edge->from) ? edge->to : edge->from);
-          continue;
-        }
-        EdgeSpec reverse{edge->to, edge->from, false};
-        if (!edgeExists(*edge, f.graph) && !(edge->bothWays && edgeExists(reverse, f.graph))) {
-          sink_.error(node.source(), path, "no edge " + s + " in the " + graphName(f.graph) + " to act on");
-          continue;
-        }
-        t.kind = TargetSpec::Kind::kEdge;
-        t.from = edge->from;
-        t.to = edge->to;
-        t.bothWays = edge->bothWays;
-      } else {
-        sink_.error(node.source(), path,
-                    "expected a robot id, \"leaders\", \"followers\", \"all\", \"random:N\", \"robot:N\" or an edge "
-                    "\"j->i\", got \"" + s + "\"");
-        continue;
-      }
-      f.targets.push_back(t);
-    }
-  }
-
   static std::string graphName(faults::GraphSelection g) {
     switch (g) {
-      case faults::GraphSelection::kEstimation: return "estimation graph";
-      case faults::GraphSelection::kControl: return "control graph";
-      case faults::GraphSelection::kBoth: return "estimation or control graph";
+      case faults::GraphSelection::kEstimation:
+        return "estimation graph";
+      case faults::GraphSelection::kControl:
+        return "control graph";
+      case faults::GraphSelection::kBoth:
+        return "estimation or control graph";
     }
     return "graph";
+  }
+
+  void readTargets(FaultDef& f) {
+    if (!takesTargets(f.kind)) {
+      if (const toml::node* node = table_.get("targets")) {
+        sink_.error(node->source(), table_.pathOf("targets"),
+                    kindName(f.kind) + " takes no `targets`: " +
+                        (f.kind == FaultKind::kPartition ? "its robots are in `groups`"
+                                                         : "its robots are `from` and `to`"));
+      }
+      return;
+    }
+    const std::string_view why = whyTargetsRequired(f.kind);
+    if (!why.empty() && !table_.has("targets")) {
+      sink_.error(table_.where(), table_.path(),
+                  "missing required key `targets` (" + std::string(why) + ")");
+      return;
+    }
+    const toml::array* list = table_.array("targets");
+    if (!list) return;
+    const std::string listPath = table_.pathOf("targets");
+    if (list->empty()) {
+      sink_.error(list->source(), listPath,
+                  "expected at least one target; leave `targets` out for " +
+                      std::string(isLinkFault(f.kind) ? "every link" : "every robot"));
+      targetsOk_ = false;
+      return;
+    }
+    const int errorsBefore = sink_.errorCount();
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const toml::node& node = *list->get(i);
+      if (std::optional<TargetSpec> t = readTarget(f, node, indexPath(listPath, i))) {
+        f.targets.push_back(*t);
+      }
+    }
+    targetsOk_ = sink_.errorCount() == errorsBefore;
+  }
+
+  std::optional<TargetSpec> readTarget(const FaultDef& f, const toml::node& node,
+                                       const std::string& path) {
+    const std::string kind = kindName(f.kind);
+    if (const auto* integer = node.as_integer()) {
+      const std::int64_t raw = integer->get();
+      const bool fits =
+          raw >= std::numeric_limits<int>::min() && raw <= std::numeric_limits<int>::max();
+      if (!fits || !team_.index(static_cast<int>(raw))) {
+        sink_.error(node.source(), path, unknownRobotMessage(raw, team_));
+        return std::nullopt;
+      }
+      const int id = static_cast<int>(raw);
+      out_.robotTargets.push_back({id, node.source(), path});
+      return TargetSpec{.kind = TargetSpec::Kind::kRobot, .robotId = id};
+    }
+    const auto* text = node.as_string();
+    if (!text) {
+      sink_.error(node.source(), path,
+                  "expected a robot id or a selector string, got " + describeNode(node));
+      return std::nullopt;
+    }
+    const std::string s = text->get();
+    // A joining robot is one that is not there yet: "random:N" draws among those.
+    const bool joining = f.kind == FaultKind::kRobotJoin;
+    if (joining && s != "all" && !s.starts_with("random:")) {
+      sink_.error(node.source(), path,
+                  "robot_join takes robot ids, \"random:N\" or \"all\" (of the robots with "
+                  "`active = false`), got " +
+                      quote(s));
+      return std::nullopt;
+    }
+    out_.selectorTargets = true;
+    TargetSpec t;
+    const int teamSize = static_cast<int>(
+        joining ? std::count_if(sim_.robots.begin(), sim_.robots.end(),
+                                [](const engine::RobotDef& r) { return !r.active; })
+                : team_.ids.size());
+    if (joining && teamSize == 0) {
+      sink_.error(node.source(), path,
+                  quote(s) + " joins robots with `active = false`, and there are none");
+      return std::nullopt;
+    }
+    if (s == "leaders") {
+      t.kind = TargetSpec::Kind::kLeaders;
+    } else if (s == "followers") {
+      t.kind = TargetSpec::Kind::kFollowers;
+    } else if (s == "all") {
+      t.kind = TargetSpec::Kind::kAll;
+    } else if (s.starts_with("random:")) {
+      t.kind = TargetSpec::Kind::kRandom;
+      t.count = parseWholeInt(std::string_view(s).substr(7)).value_or(0);
+      if (t.count < 1 || t.count > teamSize) {
+        sink_.error(node.source(), path,
+                    "expected \"random:N\" with N in 1.." + std::to_string(teamSize) +
+                        (joining ? " (the robots with `active = false`)" : "") + ", got " +
+                        quote(s));
+        return std::nullopt;
+      }
+    } else if (s.starts_with("robot:")) {
+      const std::optional<int> id = parseWholeInt(std::string_view(s).substr(6));
+      if (!id) {
+        sink_.error(node.source(), path, "expected \"robot:N\" with a robot id N, got " + quote(s));
+        return std::nullopt;
+      }
+      if (!team_.index(*id)) {
+        sink_.error(node.source(), path, unknownRobotMessage(*id, team_));
+        return std::nullopt;
+      }
+      if (!isLinkFault(f.kind)) {
+        sink_.error(node.source(), path,
+                    quote(s) + " selects the links of robot " + std::to_string(*id) + ", but " +
+                        kind + " acts on robots: write " + std::to_string(*id));
+        return std::nullopt;
+      }
+      t.kind = TargetSpec::Kind::kRobotLinks;
+      t.robotId = *id;
+    } else if (const std::optional<EdgeSpec> edge = parseEdgeSpec(s)) {
+      if (!isLinkFault(f.kind)) {
+        sink_.error(node.source(), path,
+                    quote(s) + " is an edge, but " + kind +
+                        " acts on robots: name them by id or with a selector");
+        return std::nullopt;
+      }
+      for (const int id : {edge->from, edge->to}) {
+        if (!team_.index(id)) {
+          sink_.error(node.source(), path, unknownRobotMessage(id, team_));
+          return std::nullopt;
+        }
+      }
+      const bool exists = edgeExists(edge->from, edge->to, f.graph) ||
+                          (edge->bothWays && edgeExists(edge->to, edge->from, f.graph));
+      if (!exists) {
+        sink_.error(node.source(), path,
+                    "no edge " + s + " in the " + graphName(f.graph) + " to act on");
+        return std::nullopt;
+      }
+      t.kind = TargetSpec::Kind::kEdge;
+      t.from = edge->from;
+      t.to = edge->to;
+      t.bothWays = edge->bothWays;
+    } else {
+      std::string message =
+          isLinkFault(f.kind)
+              ? "expected a robot id, \"leaders\", \"followers\", \"all\", \"random:N\", "
+                "\"robot:N\" or an edge \"j->i\", got " +
+                    quote(s)
+              : "expected a robot id, \"leaders\", \"followers\", \"all\" or \"random:N\", got " +
+                    quote(s);
+      const std::vector<std::string> selectors{"leaders", "followers", "all"};
+      if (const auto match = closestMatch(s, selectors))
+        message += "; did you mean " + quote(*match) + "?";
+      sink_.error(node.source(), path, std::move(message));
+      return std::nullopt;
+    }
+    return t;
+  }
+
+  // `symmetric` adds the reverse of each "j->i" target; any other target already takes
+  // the links both ways.
+  void warnSymmetricWithoutEdges(const FaultDef& f) {
+    if (!table_.has("symmetric") || !f.symmetric || !targetsOk_) return;
+    const bool oneWayEdge = std::any_of(
+        f.targets.begin(), f.targets.end(),
+        [](const TargetSpec& t) { return t.kind == TargetSpec::Kind::kEdge && !t.bothWays; });
+    if (!oneWayEdge) table_.warnIgnored("symmetric", "without an edge target \"j->i\"");
+  }
+
+  void readDropout(FaultDef& f) {
+    const bool modeOk = !table_.has("mode") ||
+                        table_.choice("mode", f.dropout,
+                                      {{"window", faults::DropoutMode::kWindow},
+                                       {"bernoulli", faults::DropoutMode::kBernoulli},
+                                       {"gilbert_elliott", faults::DropoutMode::kGilbertElliott}});
+    table_.number("probability", f.probability, kProbability);
+    table_.number("p_fail", f.pFail, kProbability);
+    table_.number("p_recover", f.pRecover, kProbability);
+    table_.boolean("symmetric", f.symmetric);
+    if (modeOk && f.dropout != faults::DropoutMode::kBernoulli)
+      table_.warnIgnored("probability", "unless mode = \"bernoulli\"");
+    if (modeOk && f.dropout != faults::DropoutMode::kGilbertElliott) {
+      table_.warnIgnored("p_fail", "unless mode = \"gilbert_elliott\"");
+      table_.warnIgnored("p_recover", "unless mode = \"gilbert_elliott\"");
+    }
+    warnSymmetricWithoutEdges(f);
   }
 
   void readGroups(FaultDef& f) {
     if (!table_.require("groups")) return;
     const toml::array* groups = table_.array("groups");
     if (!groups) return;
-    std::set<int> seen;
+    const int errorsBefore = sink_.errorCount();
+    std::map<int, std::size_t> groupOf;  // robot id -> the group that lists it
     for (std::size_t g = 0; g < groups->size(); ++g) {
       const std::string path = indexPath(table_.pathOf("groups"), g);
-      const toml::array* members = readArray(*groups->get(g), path, sink_);
-      if (!members) continue;
+      const toml::node& groupNode = *groups->get(g);
+      const toml::array* members = groupNode.as_array();
+      if (!members) {
+        sink_.error(
+            groupNode.source(), path,
+            "expected an array of robot ids such as [1, 2], got " + describeNode(groupNode));
+        continue;
+      }
+      if (members->empty()) {
+        sink_.error(groupNode.source(), path, "a group needs at least one robot");
+        continue;
+      }
       std::vector<int> group;
       for (std::size_t m = 0; m < members->size(); ++m) {
-        const auto id = readInt(*members->get(m), indexPath(path, m), sink_);
+        const toml::node& member = *members->get(m);
+        const std::string memberPath = indexPath(path, m);
+        const auto id = readInt(member, memberPath, sink_);
         if (!id) continue;
         if (!team_.index(*id)) {
-          sink_.error(members->get(m)->source(), indexPath(path, m),
-                      "unknown robot id " + std::to_string(*id) + " (robots are " + team_.describeIds() + ")");
-        } else if (!seen.insert(*id).second) {
-          sink_.error(members->get(m)->source(), indexPath(path, m), "robot " + std::to_string(*id) + " is in two groups");
+          sink_.error(member.source(), memberPath, unknownRobotMessage(*id, team_));
+        } else if (const auto seen = groupOf.find(*id); seen != groupOf.end()) {
+          sink_.error(member.source(), memberPath,
+                      "robot " + std::to_string(*id) + " is in two groups (already in " +
+                          indexPath(table_.pathOf("groups"), seen->second) +
+                          "); a robot belongs to at most one");
         } else {
+          groupOf[*id] = g;
           group.push_back(*id);
         }
       }
       f.groups.push_back(std::move(group));
+    }
+    if (sink_.errorCount() != errorsBefore) return;
+    // Robots in no group form one more group; a partition needs two groups to cut anything.
+    const bool someUnlisted = groupOf.size() < team_.ids.size();
+    const std::size_t groupCount = f.groups.size() + (someUnlisted ? 1 : 0);
+    if (groupCount < 2) {
+      sink_.warning(groups->source(), table_.pathOf("groups"),
+                    "every robot is in one group, so the partition cuts no link");
+    }
+  }
+
+  void readLeaderSwitch(FaultDef& f) {
+    out_.from = readRobotKey("from", f.fromRobot);
+    out_.to = readRobotKey("to", f.toRobot);
+    readFollowerKind(f);
+    if (out_.from && out_.to && out_.from->id == out_.to->id) {
+      sink_.error(out_.to->where, out_.to->path,
+                  "leadership must move to another robot: `from` and `to` are both " +
+                      std::to_string(out_.to->id));
+    }
+  }
+
+  void readDelay(FaultDef& f) {
+    const bool delayOk = !table_.has("delay") || table_.number("delay", f.delay, kNonNegative);
+    const bool jitterOk = !table_.has("jitter") || table_.number("jitter", f.jitter, kNonNegative);
+    table_.boolean("reorder", f.reorder);
+    table_.boolean("symmetric", f.symmetric);
+    warnSymmetricWithoutEdges(f);
+    if (!delayOk || !jitterOk) return;
+    // As the scheduler counts them: the delay rounded, the jitter in whole samples.
+    const double delaySamples = std::round(f.delay / period());
+    const double jitterSamples = std::floor(f.jitter / period() + 1e-9);
+    const toml::node* where = table_.get("delay") ? table_.get("delay") : table_.get("jitter");
+    const std::string wherePath = table_.pathOf(table_.get("delay") ? "delay" : "jitter");
+    if (delaySamples + jitterSamples > kMaxDelaySamples) {
+      sink_.error(where ? where->source() : table_.where(), wherePath,
+                  "delay + jitter is " + formatNumber(delaySamples + jitterSamples) +
+                      " controller samples (T = " + formatNumber(period()) + " s); at most " +
+                      std::to_string(kMaxDelaySamples) + " are kept");
+    } else if (delaySamples + jitterSamples == 0) {
+      sink_.warning(where ? where->source() : table_.where(), wherePath,
+                    "delay and jitter come to 0 controller samples (T = " + formatNumber(period()) +
+                        " s): the fault has no effect");
+    } else if (f.jitter > 0 && jitterSamples == 0) {
+      sink_.warning(table_.get("jitter")->source(), table_.pathOf("jitter"),
+                    "is less than one controller sample (T = " + formatNumber(period()) +
+                        " s): it adds no delay");
+    }
+  }
+
+  void readByzantine(FaultDef& f) {
+    const bool modeOk =
+        !table_.has("mode") || table_.choice("mode", f.signal,
+                                             {{"bias", faults::SignalMode::kBias},
+                                              {"ramp", faults::SignalMode::kRamp},
+                                              {"noise", faults::SignalMode::kNoise}});
+    if (!table_.require("value")) return;
+    if (table_.vec3("value", f.value, "[x, y, theta]") && modeOk &&
+        f.signal == faults::SignalMode::kNoise && f.value.minCoeff() < 0) {
+      sink_.error(table_.get("value")->source(), table_.pathOf("value"),
+                  "with mode = \"noise\" the values are standard deviations and must be >= 0");
+    }
+  }
+
+  void readSensor(FaultDef& f) {
+    const bool any =
+        table_.has("bias") || table_.has("drift") || table_.has("noise") || table_.has("stuck");
+    table_.vec3("bias", f.bias, "[x, y, theta]");
+    table_.vec3("drift", f.drift, "[x, y, theta]");
+    if (table_.vec3("noise", f.noise, "[x, y, theta]") && f.noise.minCoeff() < 0) {
+      sink_.error(table_.get("noise")->source(), table_.pathOf("noise"),
+                  "standard deviations must be >= 0");
+    }
+    table_.boolean("stuck", f.stuck);
+    if (!any) {
+      sink_.error(table_.where(), table_.path(),
+                  "a sensor fault needs at least one of `bias`, `drift`, `noise` or `stuck`");
+    } else if (sim_.pose == engine::PoseSource::kTruth) {
+      sink_.warning(table_.where(), table_.path(),
+                    "a sensor fault acts on odometry, and control.pose = \"truth\": the fault "
+                    "has no effect");
+    }
+  }
+
+  void readActuator(FaultDef& f) {
+    const bool any = table_.has("stuck") || table_.has("gain") || table_.has("top_speed");
+    table_.choice("wheel", f.wheel,
+                  {{"left", faults::WheelSelection::kLeft},
+                   {"right", faults::WheelSelection::kRight},
+                   {"both", faults::WheelSelection::kBoth}});
+    table_.boolean("stuck", f.wheelStuck);
+    table_.number("gain", f.gain, kFraction);
+    table_.number("top_speed", f.topSpeed, kFraction);
+    if (!any) {
+      sink_.error(table_.where(), table_.path(),
+                  "an actuator fault needs at least one of `stuck`, `gain` or `top_speed`");
+    }
+  }
+
+  void checkJoiningRobots() {
+    for (const RobotSite& site : out_.robotTargets) {
+      if (sim_.robots[*team_.index(site.id)].active) {
+        sink_.error(site.where, site.path,
+                    "robot " + std::to_string(site.id) +
+                        " is active from the start; a joining robot needs `active = false` in "
+                        "its [[robots]] entry");
+      }
     }
   }
 
@@ -345,38 +605,109 @@ class FaultReader {
   DiagnosticSink& sink_;
   const TeamIndex& team_;
   const engine::SimulationDef& sim_;
+  ReadFault out_;
+  bool targetsOk_ = true;
 };
 
-// Says which kind a left-over key belongs to, before the generic unknown-key report.
+// Says which kinds a left-over key belongs to, before the generic unknown-key report.
 void reportOtherKindsKeys(TableReader& table, FaultKind kind) {
   const toml::table* raw = table.table();
   if (!raw) return;
   const auto& own = kindKeys().at(kind);
   for (const auto& [key, node] : *raw) {
     const std::string_view name = key.str();
-    if (name == "id" || name == "kind" || name == "at" || name == "duration" || name == "targets") continue;
+    if (std::find(std::begin(kCommonKeys), std::end(kCommonKeys), name) != std::end(kCommonKeys))
+      continue;
     if (std::find(own.begin(), own.end(), name) != own.end()) continue;
+    std::vector<std::string> owners;
     for (const auto& [other, keys] : kindKeys()) {
-      if (std::find(keys.begin(), keys.end(), name) == keys.end()) continue;
-      table.sink().error(node.source(), table.pathOf(name),
-                         "`" + std::string(name) + "` is a key of kind " + std::string(faults::faultKindName(other)) +
-                             ", not of " + std::string(faults::faultKindName(kind)));
-      table.get(name);  // reported here, not again as unknown
-      break;
+      if (std::find(keys.begin(), keys.end(), name) != keys.end())
+        owners.push_back(kindName(other));
+    }
+    if (owners.empty()) continue;  // unknown everywhere: finish() reports it
+    std::string list;
+    for (std::size_t i = 0; i < owners.size(); ++i) {
+      list += (i == 0 ? "" : i + 1 == owners.size() ? " and " : ", ") + owners[i];
+    }
+    const toml::source_region& where = key.source().begin.line > 0 ? key.source() : node.source();
+    table.sink().error(where, table.pathOf(name),
+                       "`" + std::string(name) + "` is a key of " +
+                           (owners.size() == 1 ? "kind " : "kinds ") + list + ", not of " +
+                           kindName(kind));
+    table.get(name);  // reported here, not again as unknown
+  }
+}
+
+// The checks that need every fault: a robot that is not a leader, or not in the team, when
+// the fault acts on it may still become one through another fault.
+void checkAcrossFaults(const std::vector<ReadFault>& read, const TeamIndex& team,
+                       const engine::SimulationDef& sim, DiagnosticSink& sink) {
+  std::set<int> mayLead;  // ids some fault makes leaders
+  bool anyoneMayLead = false;
+  std::set<int> joining;       // ids some robot_join brings in
+  bool anyoneMayJoin = false;  // a robot_join draws its robots, or takes them all
+  for (const ReadFault& r : read) {
+    if (r.def.kind == FaultKind::kLeaderAdd) {
+      for (const RobotSite& s : r.robotTargets) mayLead.insert(s.id);
+      anyoneMayLead = anyoneMayLead || r.selectorTargets;
+    }
+    if (r.def.kind == FaultKind::kLeaderSwitch && r.to) mayLead.insert(r.to->id);
+    if (r.def.kind == FaultKind::kRobotJoin) {
+      for (const RobotSite& s : r.robotTargets) joining.insert(s.id);
+      anyoneMayJoin = anyoneMayJoin || r.selectorTargets;
+    }
+  }
+  auto robot = [&](int id) -> const engine::RobotDef& { return sim.robots[*team.index(id)]; };
+  auto warnNotLeader = [&](const RobotSite& site, std::string_view what) {
+    if (robot(site.id).role == engine::Role::kLeader || mayLead.contains(site.id) || anyoneMayLead)
+      return;
+    sink.warning(site.where, site.path,
+                 "robot " + std::to_string(site.id) + " is not a leader at t = 0, and no " +
+                     "leader_add or leader_switch makes it one: " + std::string(what));
+  };
+  for (const ReadFault& r : read) {
+    const FaultKind kind = r.def.kind;
+    if (kind == FaultKind::kLeaderRemove) {
+      for (const RobotSite& s : r.robotTargets)
+        warnNotLeader(s, "there is no leadership to remove");
+    }
+    if (kind == FaultKind::kByzantineLeader) {
+      for (const RobotSite& s : r.robotTargets) warnNotLeader(s, "it is a byzantine follower");
+    }
+    if (kind == FaultKind::kLeaderSwitch && r.from) {
+      warnNotLeader(*r.from, "leadership only moves to robot " +
+                                 std::to_string(r.to ? r.to->id : r.def.toRobot));
+    }
+    // Robot faults on a robot that is never in the team do nothing.
+    if (isLinkFault(kind) || kind == FaultKind::kRobotJoin) continue;
+    for (const RobotSite& s : r.robotTargets) {
+      if (robot(s.id).active || joining.contains(s.id) || anyoneMayJoin) continue;
+      sink.warning(s.where, s.path,
+                   "robot " + std::to_string(s.id) + " has `active = false` and no robot_join " +
+                       "brings it in: the fault has no effect on it");
     }
   }
 }
 
 }  // namespace
 
-std::vector<faults::FaultDef> readFaults(TableReader& root, const TeamIndex& team, const engine::SimulationDef& sim) {
+std::vector<faults::FaultDef> readFaults(TableReader& root, const TeamIndex& team,
+                                         const engine::SimulationDef& sim) {
   std::vector<faults::FaultDef> out;
-  const toml::array* list = root.array("faults");
-  if (!list) return out;
   DiagnosticSink& sink = root.sink();
-  std::map<std::string, int> idLines;
+  const toml::node* node = root.get("faults");
+  if (!node) return out;
+  const toml::array* list = node->as_array();
+  if (!list) {
+    sink.error(
+        node->source(), "faults",
+        "expected an array of tables (one [[faults]] entry per fault), got " + describeNode(*node));
+    return out;
+  }
+  std::map<std::string, std::string> firstUse;  // fault id -> where it was first used
   std::vector<std::string> kindNames;
-  for (const auto& [kind, keys] : kindKeys()) kindNames.emplace_back(faults::faultKindName(kind));
+  for (const auto& [kind, keys] : kindKeys()) kindNames.push_back(kindName(kind));
+  std::vector<ReadFault> read;
   for (std::size_t i = 0; i < list->size(); ++i) {
     const std::string path = indexPath("faults", i);
     const toml::table* table = readTable(*list->get(i), path, sink);
@@ -384,14 +715,15 @@ std::vector<faults::FaultDef> readFaults(TableReader& root, const TeamIndex& tea
     TableReader reader(table, path, sink);
     std::string id;
     if (reader.require("id") && reader.string("id", id)) {
-      const int line = static_cast<int>(reader.get("id")->source().begin.line);
+      const toml::node& idNode = *reader.get("id");
+      const int line = sink.locate(table->source()).line;
       if (id.empty()) {
-        sink.error(reader.get("id")->source(), reader.pathOf("id"), "a fault id must not be empty");
-      } else if (auto seen = idLines.find(id); seen != idLines.end()) {
-        sink.error(reader.get("id")->source(), reader.pathOf("id"),
-                   "duplicate fault id \"" + id + "\" (already used at line " + std::to_string(seen->second) + ")");
+        sink.error(idNode.source(), reader.pathOf("id"), "a fault id must not be empty");
+      } else if (const auto seen = firstUse.find(id); seen != firstUse.end()) {
+        sink.error(idNode.source(), reader.pathOf("id"),
+                   "duplicate fault id \"" + id + "\" (already used by " + seen->second + ")");
       } else {
-        idLines[id] = line;
+        firstUse[id] = line > 0 ? "the fault at line " + std::to_string(line) : path;
       }
     }
     std::optional<FaultKind> kind;
@@ -404,24 +736,31 @@ std::vector<faults::FaultDef> readFaults(TableReader& root, const TeamIndex& tea
       continue;
     }
     FaultReader fault(reader, team, sim);
-    FaultDef def = fault.read(*kind);
-    def.id = id;
+    ReadFault r = fault.read(*kind);
+    r.def.id = id;
     reportOtherKindsKeys(reader, *kind);
     reader.finish();
-    out.push_back(std::move(def));
+    read.push_back(std::move(r));
   }
+  checkAcrossFaults(read, team, sim, sink);
+  for (ReadFault& r : read) out.push_back(std::move(r.def));
   return out;
 }
 
-faults::RecoveryDef readRecovery(TableReader& table) {
+faults::RecoveryDef readRecovery(TableReader& table, bool hasFaults) {
   faults::RecoveryDef out;
   std::vector<std::string> metrics;
   for (engine::Metric m : engine::kAllMetrics) metrics.emplace_back(engine::metricName(m));
   if (const toml::node* node = table.get("metric")) {
-    if (auto name = readChoiceName(*node, table.pathOf("metric"), table.sink(), metrics)) out.metric = *name;
+    if (auto name = readChoiceName(*node, table.pathOf("metric"), table.sink(), metrics))
+      out.metric = *name;
   }
   table.number("threshold", out.threshold, kPositive);
   table.number("hold", out.holdTime, kNonNegative);
+  if (table.present() && !hasFaults) {
+    table.sink().warning(table.where(), table.path(),
+                         "has no effect without [[faults]]: recovery is judged around faults");
+  }
   return out;
 }
 

@@ -94,6 +94,38 @@ void readWaypoints(TableReader& table, engine::TrajectoryDef& out) {
   }
 }
 
+// [[trajectory.holds]]: where `formsim play` held the reference while it was dragged.
+void readHolds(TableReader& table, engine::TrajectoryDef& out) {
+  const toml::array* holds = table.array("holds");
+  if (!holds) {
+    return;
+  }
+  for (std::size_t i = 0; i < holds->size(); ++i) {
+    const std::string path = indexPath(table.pathOf("holds"), i);
+    const toml::table* entry = readTable(*holds->get(i), path, table.sink());
+    if (!entry) {
+      continue;
+    }
+    TableReader hold(entry, path, table.sink());
+    engine::ReferenceHold def;
+    if (hold.require("at")) {
+      hold.number("at", def.t, kNonNegative);
+    }
+    hold.boolean("release", def.release);
+    if (!def.release) {
+      hold.require("position");
+    }
+    hold.vec2("position", def.position);
+    hold.number("theta", def.theta);
+    if (def.release) {
+      hold.warnIgnored("position", "when release = true");
+      hold.warnIgnored("theta", "when release = true");
+    }
+    hold.finish();
+    out.holds.push_back(def);
+  }
+}
+
 }  // namespace
 
 engine::TrajectoryDef readTrajectory(TableReader& table) {
@@ -119,6 +151,7 @@ engine::TrajectoryDef readTrajectory(TableReader& table) {
       "orientation", out.orientation,
       {{"rate", engine::OrientationMode::kRate}, {"tangent", engine::OrientationMode::kTangent}});
   table.number("rotation_rate", out.rotationRate);
+  readHolds(table, out);
 
   // Keys that the chosen kind does not use are most likely a mistake about the kind.
   const auto info = std::find_if(kinds().begin(), kinds().end(),

@@ -73,7 +73,7 @@ std::string ResultDigest::hex() const {
 std::string timeseriesHeader() {
   return "t,robot,role,x,y,heading,odom_x,odom_y,odom_heading,est_x,est_y,est_theta,desired_x,"
          "desired_y,estimation_error_m,estimation_error_rad,tracking_error_m,formation_error_m,"
-         "wheel_left,wheel_right,slip_left,slip_right,alive,is_leader,isolated\n";
+         "wheel_left,wheel_right,slip_left,slip_right,alive,is_leader,isolated,axle_x,axle_y\n";
 }
 
 void appendTimeseriesRows(const engine::SampleRecord& record, std::string& out) {
@@ -93,7 +93,11 @@ void appendTimeseriesRows(const engine::SampleRecord& record, std::string& out) 
     }
     out += r.alive ? ",1" : ",0";
     out += r.role == engine::Role::kLeader ? ",1" : ",0";
-    out += r.isolated ? ",1\n" : ",0\n";
+    out += r.isolated ? ",1," : ",0,";
+    appendNumber(out, r.pose.x());
+    out += ',';
+    appendNumber(out, r.pose.y());
+    out += '\n';
   }
 }
 
@@ -114,6 +118,10 @@ std::string eventLine(const engine::SimEvent& event) {
       appendInt(out, event.estimationEdges);
       out += ",\"control_edges\":";
       appendInt(out, event.controlEdges);
+      if (event.estimatorSpectralRadius >= 0) {
+        out += ",\"estimator_spectral_radius\":";
+        appendNumber(out, event.estimatorSpectralRadius);
+      }
       break;
     case engine::EventKind::kIsolated:
       out += ",\"type\":\"isolated\",\"robots\":";
@@ -125,6 +133,12 @@ std::string eventLine(const engine::SimEvent& event) {
       break;
   }
   out += "}\n";
+  return out;
+}
+
+std::string shortestNumber(double value) {
+  std::string out;
+  appendNumber(out, value);
   return out;
 }
 

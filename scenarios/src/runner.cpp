@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iomanip>
 
@@ -39,12 +40,23 @@ std::vector<std::string> describeTargets(const faults::ScheduledFault& f, const 
 
 std::string faultEventLine(const faults::FaultEvent& event, const engine::SimulationDef& def) {
   const faults::ScheduledFault& f = *event.fault;
-  std::string line = "{\"t\":" + std::to_string(event.t) + ",\"sample\":" + std::to_string(event.sample) +
+  std::string line = "{\"t\":" + shortestNumber(event.t) + ",\"sample\":" + std::to_string(event.sample) +
                      ",\"type\":\"" + (event.start ? "fault_start" : "fault_end") + "\",\"id\":" + jsonString(f.def.id) +
                      ",\"kind\":\"" + std::string(faults::faultKindName(f.def.kind)) + "\",\"targets\":[";
   const auto targets = describeTargets(f, def);
   for (std::size_t i = 0; i < targets.size(); ++i) line += (i ? "," : "") + jsonString(targets[i]);
   return line + "]}\n";
+}
+
+// Keeps only what the scenario's expectations watch.
+ExpectationRecorder recorderFor(const ScenarioDef& s, const engine::SimulationDef& def) {
+  std::vector<int> ids;
+  std::vector<engine::Role> roles;
+  for (const engine::RobotDef& r : def.robots) {
+    ids.push_back(r.id);
+    roles.push_back(r.role);
+  }
+  return ExpectationRecorder(s.expectations, ids, roles, def.controllerPeriod());
 }
 
 }  // namespace
@@ -62,6 +74,11 @@ ScenarioRunner::~ScenarioRunner() = default;
 engine::Simulation& ScenarioRunner::simulation() { return impl_->sim; }
 const faults::FaultScheduler& ScenarioRunner::faultScheduler() const { return impl_->scheduler; }
 
+void ScenarioRunner::applyFaultStructureAt(double t) {
+  const double period = impl_->sim.def().controllerPeriod();
+  impl_->scheduler.applyStructureAt(impl_->sim, static_cast<std::int64_t>(std::llround(t / period)));
+}
+
 RunReport ScenarioRunner::run(const RunOptions& options) {
   // Wall-clock time is read here, outside the step, only for the progress line and the
   // speed figures of the summary; it never reaches the simulation.
@@ -76,6 +93,7 @@ RunReport ScenarioRunner::run(const RunOptions& options) {
   for (const std::string& warning : options.warnings) outputs.writeEventLine(warningEventLine(warning));
   const int recordEvery = impl_->scenario.output.recordEvery;
   faults::TeamHistory history;
+  ExpectationRecorder expectations = recorderFor(impl_->scenario, sim.def());
   double nextProgress = 2.0;  // s of wall time before the first progress line
   bool showedProgress = false;
   while (!sim.finished()) {
@@ -90,6 +108,7 @@ RunReport ScenarioRunner::run(const RunOptions& options) {
       outputs.writeEventLine(faultEventLine(event, sim.def()));
     for (const engine::SimEvent& event : sim.takeEvents()) outputs.writeEventLine(eventLine(event));
     history.add(sim.lastRecord().t, sim.lastRecord().team);
+    expectations.add(sim.lastRecord());
     if (sim.lastRecord().sample % recordEvery == 0) outputs.writeTimeseries(sim.lastRecord());
     if (options.observer) options.observer->afterSample(sim);
     if (options.progress && (sim.sample() & 31) == 0 && elapsed() >= nextProgress) {
@@ -104,7 +123,7 @@ RunReport ScenarioRunner::run(const RunOptions& options) {
   if (showedProgress) *options.progress << "\n";
   report.wallSeconds = elapsed();
   report.digest = outputs.digest().hex();
-  RunFacts facts{report.wallSeconds, report.digest, {}};
+  RunFacts facts{report.wallSeconds, report.digest, {}, {}};
   const auto& schedule = impl_->scheduler.schedule();
   for (const faults::ScheduledFault& f : schedule) {
     double next = -1.0;  // the next fault to start after this one ends this one's judgement
@@ -113,6 +132,8 @@ RunReport ScenarioRunner::run(const RunOptions& options) {
     facts.faults.push_back({&f, describeTargets(f, sim.def()),
                             history.outcome(f, impl_->scenario.recovery, sim.def().controllerPeriod(), next)});
   }
+  report.expectations = expectations.judge(schedule);
+  facts.expectations = report.expectations;
   report.summaryJson = summaryJson(impl_->scenario, sim, facts);
   if (!outputs.commit(report.summaryJson, report.error)) {
     outputs.discard();

@@ -75,6 +75,23 @@ std::string summaryJson(const ScenarioDef& scenario, const engine::Simulation& s
                    {"threshold", scenario.recovery.threshold},
                    {"hold_s", scenario.recovery.holdTime}};
   j["faults"] = faultList;
+  auto number = [](const std::optional<double>& v) {
+    return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+  };
+  nlohmann::ordered_json expectations = nlohmann::ordered_json::array();
+  for (const ExpectationResult& e : facts.expectations) {
+    nlohmann::ordered_json entry;
+    entry["name"] = e.name;
+    entry["passed"] = e.passed;
+    entry["value"] = number(e.value);
+    entry["threshold"] = e.threshold;
+    entry["margin"] = number(e.margin);
+    entry["skipped"] = e.skipped;
+    entry["robot"] = e.robot ? nlohmann::ordered_json(*e.robot) : nlohmann::ordered_json(nullptr);
+    entry["note"] = e.note;
+    expectations.push_back(entry);
+  }
+  j["expectations"] = expectations;
   return j.dump(2) + "\n";
 }
 

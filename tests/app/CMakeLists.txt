@@ -1,7 +1,25 @@
 # Whole-program tests: every shipped scenario runs headless, the command line's contract
 # (exit codes, messages, atomic outputs), determinism and the paper's reported results.
 include(${PROJECT_SOURCE_DIR}/cmake/FormsimScenarioTests.cmake)
-formsim_add_scenario_tests(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios EXCLUDE "^sweeps/")
+# Each runs `formsim check`: its [[expect]] entries gate the test, and its digest must be
+# the one pinned in tests/data/digests.txt. The sweeps' base scenarios are scenarios too.
+set(FORMSIM_PINNED_DIGESTS ${FORMSIM_TEST_DATA_DIR}/digests.txt)
+formsim_add_scenario_tests(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios EXCLUDE "^sweeps/"
+                           DIGESTS ${FORMSIM_PINNED_DIGESTS})
+formsim_add_scenario_tests(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/sweeps PREFIX scenario/sweeps
+                           EXCLUDE "\\.sweep\\.toml$" DIGESTS ${FORMSIM_PINNED_DIGESTS})
+
+# Regenerates the pinned digests of every shipped scenario after an intended change of
+# results (or of Box2D): cmake --build BUILD_DIR --target formsim_update_digests
+file(GLOB_RECURSE formsimShippedScenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.toml)
+list(FILTER formsimShippedScenarios EXCLUDE REGEX "\\.sweep\\.toml$")
+list(SORT formsimShippedScenarios)
+add_custom_target(formsim_update_digests
+  COMMAND ${CMAKE_COMMAND} -E rm -f ${FORMSIM_PINNED_DIGESTS}
+  COMMAND formsim check --quiet --update-digests ${FORMSIM_PINNED_DIGESTS} ${formsimShippedScenarios}
+  DEPENDS formsim
+  COMMENT "Pinning the digests of the shipped scenarios in tests/data/digests.txt"
+  VERBATIM)
 
 add_test(NAME app/command_line
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/command_line_test.sh $<TARGET_FILE:formsim>
@@ -14,3 +32,15 @@ formsim_add_test_binary(formsim_app_tests
     paper_cases_test.cpp
     run_outputs_test.cpp
   LIBS formsim_scenarios nlohmann_json::nlohmann_json)
+
+# formsim check and formsim sweep (docs/expectations.md, docs/sweeps.md).
+add_test(NAME app/check_command
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_command_test.sh $<TARGET_FILE:formsim>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/check-work)
+add_test(NAME app/sweep_command
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_command_test.sh $<TARGET_FILE:formsim>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep-work)
+add_test(NAME app/run_expectations
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_expectations_test.sh $<TARGET_FILE:formsim>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run-expect-work)
+set_tests_properties(app/check_command app/sweep_command app/run_expectations PROPERTIES TIMEOUT 300)

@@ -254,3 +254,39 @@ TEST(Trajectory, FigureEightLongAxisIsAlongHeading) {
   const Vec2 v0 = t.at(0.0).xidot.head<2>();
   EXPECT_NEAR(std::atan2(v0.y(), v0.x()), 0.6 + kPi / 4, 1e-12);
 }
+
+// Holds (the play window's drag, [[trajectory.holds]]): from its time on a hold fixes
+// xi_d with zero rate; a release gives the base trajectory back.
+TEST(Trajectory, HoldsFixTheReferenceUntilReleased) {
+  TrajectoryDef d = circle(false);
+  d.rotationRate = 0.03;
+  d.holds.push_back({2.0, Vec2(0.5, 0.25), 0.4, false});
+  d.holds.push_back({1.0, Vec2(-1.0, 1.0), 7.0, false});  // out of order: sorted by time
+  d.holds.push_back({3.0, Vec2::Zero(), 0.0, true});
+  const ReferenceTrajectory t(d);
+  const ReferenceTrajectory base(circle(false));
+  EXPECT_EQ(t.at(0.95).xi, t.baseAt(0.95).xi);
+  const ReferenceSample held = t.at(1.0);
+  EXPECT_EQ(held.xi, FormationState(-1.0, 1.0, wrapAngle(7.0)));
+  EXPECT_EQ(held.xidot, FormationState::Zero());
+  EXPECT_EQ(t.at(2.5).xi, FormationState(0.5, 0.25, 0.4));
+  EXPECT_EQ(t.at(3.5).xi, t.baseAt(3.5).xi);
+  EXPECT_EQ(t.at(3.5).xidot, t.baseAt(3.5).xidot);
+  // A time written in decimal still matches the sample it was taken at.
+  TrajectoryDef e;
+  e.holds.push_back({12.35, Vec2(1.0, 2.0), 0.0, false});
+  const ReferenceTrajectory u(e);
+  EXPECT_EQ(u.at(247 * 0.05).xi, FormationState(1.0, 2.0, 0.0));
+  EXPECT_EQ(u.at(246 * 0.05).xi, FormationState::Zero());
+}
+
+TEST(Trajectory, AHoldAtTheTimeOfTheLastReplacesIt) {
+  ReferenceTrajectory t(TrajectoryDef{});
+  t.addHold({1.0, Vec2(1.0, 0.0), 0.0, false});
+  t.addHold({1.0, Vec2(2.0, 0.0), 0.0, false});
+  t.addHold({0.5, Vec2(3.0, 0.0), 0.0, false});  // earlier: goes before, in time order
+  ASSERT_EQ(t.def().holds.size(), 2u);
+  EXPECT_DOUBLE_EQ(t.def().holds[0].t, 0.5);
+  EXPECT_EQ(t.at(1.0).xi.x(), 2.0);
+  EXPECT_EQ(t.at(0.7).xi.x(), 3.0);
+}

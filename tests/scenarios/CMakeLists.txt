@@ -6,4 +6,5 @@ formsim_add_test_binary(formsim_scenarios_tests
     topology_test.cpp
     team_test.cpp
     shipped_scenarios_test.cpp
+    faults_loader_test.cpp
   LIBS formsim_scenarios)

@@ -74,7 +74,7 @@ struct FaultDef {
   FaultKind kind = FaultKind::kRobotLoss;
   TimeSpec at;                       ///< when it starts
   std::optional<TimeSpec> duration;  ///< how long; none: permanent
-  std::vector<TargetSpec> targets;   ///< empty: the kind's default (all links, or none)
+  std::vector<TargetSpec> targets;   ///< empty: every robot (robot faults) or every link (link faults)
   GraphSelection graph = GraphSelection::kBoth;  ///< link faults: which graph's links
   int sourceLine = 0;                ///< where it was defined, for messages
 

@@ -3,6 +3,7 @@
 
 #include <formsim/engine/simulation.hpp>
 #include <formsim/faults/scheduler.hpp>
+#include <formsim/scenarios/expectation.hpp>
 #include <formsim/scenarios/scenario_def.hpp>
 
 #include <atomic>
@@ -34,6 +35,11 @@ struct RunReport {
   double wallSeconds = 0.0;
   std::string digest;        ///< of the recorded results
   std::string summaryJson;   ///< what summary.json holds
+  /// Every [[expect]] entry, judged, in file order (docs/expectations.md).
+  std::vector<ExpectationResult> expectations;
+
+  /// Completed, and no expectation failed.
+  bool passed() const { return completed && allPassed(expectations); }
 };
 
 class ScenarioRunner {

@@ -4,6 +4,7 @@
 
 #include <formsim/engine/simulation_def.hpp>
 #include <formsim/faults/fault_def.hpp>
+#include <formsim/scenarios/expectation.hpp>
 
 #include <string>
 #include <vector>
@@ -37,6 +38,7 @@ struct ScenarioDef {
   OutputDef output;
   std::vector<faults::FaultDef> faults;  ///< [[faults]], in file order
   faults::RecoveryDef recovery;          ///< [recovery]: how fault recovery is judged
+  std::vector<ExpectationDef> expectations;  ///< [[expect]], in file order
   RenderDef render;                      ///< [render]
   std::vector<std::string> overrides;  ///< the --set k=v applied, in order
 

@@ -5,6 +5,7 @@
 #include <formsim/engine/simulation.hpp>
 #include <formsim/faults/recovery.hpp>
 #include <formsim/faults/scheduler.hpp>
+#include <formsim/scenarios/expectation.hpp>
 #include <formsim/scenarios/scenario_def.hpp>
 
 #include <string>
@@ -23,6 +24,7 @@ struct RunFacts {
   double wallSeconds = 0.0;
   std::string digest;
   std::vector<FaultReport> faults;
+  std::vector<ExpectationResult> expectations;  ///< judged [[expect]] entries
 };
 
 std::string summaryJson(const ScenarioDef& scenario, const engine::Simulation& sim, const RunFacts& facts);

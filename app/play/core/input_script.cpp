@@ -1,0 +1,226 @@
+#include "core/input_script.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace formsim::play {
+
+namespace {
+
+std::vector<std::string> words(const std::string& line) {
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+std::optional<double> number(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno != 0 || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<int> integer(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (end != text.c_str() + text.size() || errno != 0 || v < -1000000000L || v > 1000000000L) return std::nullopt;
+  return static_cast<int>(v);
+}
+
+// "3->5" as two robot ids.
+std::optional<std::pair<int, int>> link(const std::string& text) {
+  const auto arrow = text.find("->");
+  if (arrow == std::string::npos) return std::nullopt;
+  const auto from = integer(text.substr(0, arrow));
+  const auto to = integer(text.substr(arrow + 2));
+  if (!from || !to) return std::nullopt;
+  return std::pair{*from, *to};
+}
+
+class LineParser {
+ public:
+  LineParser(const std::vector<std::string>& w, ScriptEvent& e) : w_(w), e_(e) {}
+
+  // Returns the problem with the line, or an empty string.
+  std::string parse() {
+    if (w_.empty()) return "expected t=SECONDS or frame=N";
+    const std::string& when = w_[0];
+    if (when.rfind("t=", 0) == 0) {
+      const auto t = number(when.substr(2));
+      if (!t || *t < 0) return "`" + when + "`: expected t=SECONDS with SECONDS >= 0";
+      e_.t = *t;
+    } else if (when.rfind("frame=", 0) == 0) {
+      e_.relativeFrame = when.size() > 6 && when[6] == '+';
+      const auto f = integer(when.substr(e_.relativeFrame ? 7 : 6));
+      if (!f || *f < 0) return "`" + when + "`: expected frame=N or frame=+N with N >= 0";
+      e_.atFrame = true;
+      e_.frame = *f;
+    } else {
+      return "`" + when + "`: a line starts with t=SECONDS or frame=N";
+    }
+    if (w_.size() < 2) return "expected a command after `" + when + "`";
+    const std::string& command = w_[1];
+    if (command == "key") return parseKey();
+    if (command == "click" || command == "drag" || command == "click_px") {
+      e_.command = command == "click" ? ScriptCommand::kClick : command == "drag" ? ScriptCommand::kDrag : ScriptCommand::kClickPx;
+      if (!args(2, 2)) return "`" + command + "` takes X Y";
+      const auto x = number(w_[2]), y = number(w_[3]);
+      if (!x || !y) return "`" + command + "`: X and Y must be numbers";
+      e_.x = *x;
+      e_.y = *y;
+      return {};
+    }
+    if (command == "action") return parseAction();
+    if (command == "speed") {
+      e_.command = ScriptCommand::kSpeed;
+      const auto s = args(1, 1) ? number(w_[2]) : std::nullopt;
+      if (!s || *s < 0.1 || *s > 32) return "`speed` takes a number from 0.1 to 32";
+      e_.speed = *s;
+      return {};
+    }
+    if (command == "select") {
+      e_.command = ScriptCommand::kSelect;
+      const auto id = args(1, 1) ? integer(w_[2]) : std::nullopt;
+      if (!id) return "`select` takes a robot id";
+      e_.robotId = *id;
+      return {};
+    }
+    if (command == "save") {
+      e_.command = ScriptCommand::kSave;
+      if (!args(0, 1)) return "`save` takes at most a file name";
+      if (w_.size() == 3) e_.file = w_[2];
+      return {};
+    }
+    if (command == "screenshot") {
+      e_.command = ScriptCommand::kScreenshot;
+      if (!args(1, 1)) return "`screenshot` takes a file name";
+      e_.file = w_[2];
+      return {};
+    }
+    if (command == "quit") {
+      e_.command = ScriptCommand::kQuit;
+      return args(0, 0) ? std::string() : "`quit` takes no arguments";
+    }
+    return "unknown command `" + command + "` (key, click, click_px, action, drag, speed, select, save, screenshot, quit)";
+  }
+
+ private:
+  bool args(std::size_t least, std::size_t most) const { return w_.size() >= 2 + least && w_.size() <= 2 + most; }
+
+  std::string parseKey() {
+    e_.command = ScriptCommand::kKey;
+    if (!args(1, 1)) return "`key` takes one key name";
+    std::string name = w_[2];
+    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+    const auto& names = scriptKeyNames();
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : " ") + n;
+      return "unknown key `" + w_[2] + "` (keys: " + list + ")";
+    }
+    e_.key = name;
+    return {};
+  }
+
+  std::string parseAction() {
+    e_.command = ScriptCommand::kAction;
+    if (w_.size() < 3) return "`action` takes an action name";
+    const auto kind = actionFromName(w_[2]);
+    if (!kind) return "unknown action `" + w_[2] + "` (kill, restore, leader, intelligent, simple, drop, restore_link, hold, release)";
+    LiveAction& a = e_.action;
+    a.kind = *kind;
+    const std::size_t n = w_.size() - 3;  // arguments after the name
+    switch (*kind) {
+      case ActionKind::kDropLink:
+      case ActionKind::kRestoreLink: {
+        const auto l = n >= 1 && n <= 2 ? link(w_[3]) : std::nullopt;
+        if (!l) return "`" + w_[2] + "` takes FROM->TO [estimation|control]";
+        a.link.fromId = l->first;
+        a.link.toId = l->second;
+        if (n == 2) {
+          if (w_[4] == "estimation") {
+            a.link.graph = engine::GraphKind::kEstimation;
+          } else if (w_[4] == "control") {
+            a.link.graph = engine::GraphKind::kControl;
+          } else {
+            return "graph must be estimation or control, got `" + w_[4] + "`";
+          }
+        }
+        return {};
+      }
+      case ActionKind::kHoldReference: {
+        if (n < 2 || n > 3) return "`hold` takes X Y [THETA]";
+        const auto x = number(w_[3]), y = number(w_[4]);
+        const auto theta = n == 3 ? number(w_[5]) : std::optional<double>(0.0);
+        if (!x || !y || !theta) return "`hold`: X, Y and THETA must be numbers";
+        a.position = {*x, *y};
+        a.theta = *theta;
+        return {};
+      }
+      case ActionKind::kReleaseReference:
+        return n == 0 ? std::string() : "`release` takes no arguments";
+      default: {
+        const auto id = n == 1 ? integer(w_[3]) : std::nullopt;
+        if (!id) return "`" + w_[2] + "` takes a robot id";
+        a.robotId = *id;
+        return {};
+      }
+    }
+  }
+
+  const std::vector<std::string>& w_;
+  ScriptEvent& e_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& scriptKeyNames() {
+  static const std::vector<std::string> kNames = {"space", "s",   "plus", "minus", "r",     "f",   "h",
+                                                  "k",     "u",   "l",    "i",     "o",     "d",   "g",
+                                                  "tab",   "escape", "0", "v",     "ctrl+s", "ctrl+q"};
+  return kNames;
+}
+
+ScriptParse parseScript(const std::string& text, const std::string& sourceName) {
+  ScriptParse out;
+  std::istringstream in(text);
+  int lineNumber = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++lineNumber;
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    const std::vector<std::string> w = words(line);
+    if (w.empty()) continue;
+    ScriptEvent event;
+    event.line = lineNumber;
+    const std::string problem = LineParser(w, event).parse();
+    if (!problem.empty()) {
+      out.errors.push_back(sourceName + ":" + std::to_string(lineNumber) + ": " + problem);
+      continue;
+    }
+    out.events.push_back(std::move(event));
+  }
+  return out;
+}
+
+ScriptParse parseScriptFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    ScriptParse out;
+    out.errors.push_back(path + ": cannot read the script");
+    return out;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseScript(text.str(), path);
+}
+
+}  // namespace formsim::play

@@ -1,0 +1,64 @@
+#pragma once
+// Timed input for the play window, so that a test (or a demo) can drive it without a
+// person. One event a line, applied in file order, each when its time has come:
+//
+//   # a comment
+//   t=2.0 key space              a key, by name (space, s, plus, minus, r, f, h, k, ...)
+//   t=3.5 click 1.2 0.4          a left click at a world point (m)
+//   t=3.5 click_px 640 360       a left click at a window pixel (from the top left)
+//   t=4 action kill 2            a live action (live_action.hpp names), with its arguments:
+//                                  kill|restore|leader|intelligent|simple ROBOT_ID
+//                                  drop|restore_link FROM->TO [estimation|control]
+//                                  hold X Y [THETA]   release
+//   t=5 drag 1.0 0.5             drag the reference to a world point (m), as the mouse does
+//   t=6 speed 4                  simulation speed, 0.1 to 32
+//   t=6 select 3                 select a robot by id
+//   t=7 save [FILE]              save the live run (default: --save, else NAME-live.toml)
+//   t=8 screenshot FILE.png      save the window's next frame
+//   frame=120 key space          `frame=N` instead of `t=`: at window frame N (counted
+//                                from 0), for input while the simulation is paused;
+//   frame=+5 key s               `frame=+N`: N frames after the previous event ran
+//   t=10 quit                    close the window
+//
+// `t=` is simulated time in seconds: the event runs at the first sample boundary at or
+// after it, so a scripted run does the same whatever the frame rate. Once the run has
+// reached its duration, every remaining timed event is due at once.
+
+#include "core/live_action.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace formsim::play {
+
+enum class ScriptCommand { kKey, kClick, kClickPx, kAction, kDrag, kSpeed, kSelect, kSave, kScreenshot, kQuit };
+
+struct ScriptEvent {
+  int line = 0;               ///< 1-based, for messages
+  bool atFrame = false;       ///< false: at simulated time `t`; true: at window frame `frame`
+  double t = 0.0;             ///< s
+  long frame = 0;
+  bool relativeFrame = false; ///< `frame=+N`: counted from the frame the previous event ran in
+  ScriptCommand command = ScriptCommand::kQuit;
+  std::string key;            ///< kKey: the key's name, lower case
+  double x = 0.0, y = 0.0;    ///< kClick, kDrag: m; kClickPx: px
+  LiveAction action;          ///< kAction
+  double speed = 1.0;         ///< kSpeed
+  int robotId = 0;            ///< kSelect
+  std::string file;           ///< kSave (may be empty), kScreenshot
+};
+
+struct ScriptParse {
+  std::vector<ScriptEvent> events;
+  std::vector<std::string> errors;  ///< "FILE:LINE: message", every problem found
+  bool ok() const { return errors.empty(); }
+};
+
+/// The key names a script may use (those the window has shortcuts for).
+const std::vector<std::string>& scriptKeyNames();
+
+ScriptParse parseScript(const std::string& text, const std::string& sourceName);
+ScriptParse parseScriptFile(const std::string& path);
+
+}  // namespace formsim::play

@@ -1,0 +1,127 @@
+#pragma once
+// A scenario run live: the simulation and its fault scheduler, advanced one controller
+// sample at a time by whoever drives it (the play window, a test), plus what a person
+// did to it. Every live action becomes a fault added to the running scheduler or a hold
+// of the reference, taking effect at the next sample boundary, and is kept so that
+// live_run_saver.hpp can write a scenario that replays the run exactly.
+//
+// Live faults draw nothing from their random streams (a robot named by id, one link, a
+// window dropout, a role change), so a live fault cancelled before it started can be
+// left out of the saved file without changing any other fault's draws.
+
+#include "core/live_action.hpp"
+
+#include <formsim/engine/simulation.hpp>
+#include <formsim/engine/snapshot.hpp>
+#include <formsim/faults/scheduler.hpp>
+#include <formsim/scenarios/scenario_def.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace formsim::play {
+
+/// A fault added by a live action.
+struct LiveFault {
+  std::size_t index = 0;  ///< in FaultScheduler::schedule()
+  LiveAction action;
+};
+
+struct ActionResult {
+  bool ok = false;
+  std::string message;  ///< what was done, or why nothing was
+};
+
+/// A line of the run's log: faults starting and ending, topology changes, actions.
+struct LogEntry {
+  double t = 0.0;  ///< s
+  std::string text;
+  bool warning = false;  ///< a fault, a lost spanning tree, a refused action
+};
+
+class LiveSession {
+ public:
+  /// `scenario` must have loaded without errors.
+  explicit LiveSession(scenarios::ScenarioDef scenario);
+  ~LiveSession();
+  LiveSession(const LiveSession&) = delete;
+  LiveSession& operator=(const LiveSession&) = delete;
+
+  const scenarios::ScenarioDef& scenario() const { return scenario_; }
+  engine::Simulation& simulation() { return *sim_; }
+  const engine::Simulation& simulation() const { return *sim_; }
+  const faults::FaultScheduler& scheduler() const { return *scheduler_; }
+
+  /// One controller sample with the faults; false (and nothing done) once the duration
+  /// is over.
+  bool advance();
+  bool finished() const { return sim_->finished(); }
+  /// Starts again from t = 0 with the scenario's own faults only.
+  void restart();
+
+  /// Applies a live action at the next sample boundary, sample() * T.
+  ActionResult apply(const LiveAction& action);
+  /// Ends any fault, the scenario's or a live one, at the next sample boundary.
+  ActionResult endFault(std::size_t index);
+
+  /// What a replay needs. The scenario's faults come first in the schedule, in file
+  /// order; the live ones follow in the order they were added.
+  std::size_t fileFaultCount() const { return scenario_.faults.size(); }
+  const std::vector<LiveFault>& liveFaults() const { return liveFaults_; }
+  /// Indices of the scenario's faults whose end was set live, ascending.
+  const std::vector<std::size_t>& endedFileFaults() const { return endedFileFaults_; }
+  /// Holds added live, in time order, at most one per sample.
+  const std::vector<engine::ReferenceHold>& liveHolds() const { return liveHolds_; }
+
+  /// The sample the next advance() computes, and its time (s).
+  std::int64_t nextSample() const { return sim_->sample(); }
+  double nextSampleTime() const;
+  /// Robot index of a scenario id, or -1.
+  int robotIndex(int id) const { return scenario_.robotIndex(id); }
+  /// Index of the link in its graph's edge list, or -1 when the graph has no such link.
+  int linkIndex(const LinkRef& link) const;
+
+  /// The state the next sample will have, live actions included.
+  bool robotLost(int index) const;
+  engine::Role intendedRole(int index) const;
+  bool linkDropped(const LinkRef& link) const;
+  /// The hold in force at the next sample, if it holds (not a release).
+  std::optional<engine::ReferenceHold> heldReference() const;
+  /// Faults in force at the next sample that act on the robot or link (schedule indices).
+  std::vector<std::size_t> faultsOnRobot(int index) const;
+  std::vector<std::size_t> faultsOnLink(const LinkRef& link) const;
+  /// Whether a fault is in force at the next sample.
+  bool inForce(std::size_t index) const;
+
+  /// The world at the last sample, with the scenario's name and the faults.
+  void fillSnapshot(engine::WorldSnapshot& snapshot) const;
+  /// Log lines since the last call, oldest first.
+  std::vector<LogEntry> takeLog();
+
+ private:
+  void build();
+  std::string newFaultId(const LiveAction& action) const;
+  std::size_t addFault(const LiveAction& action);
+  bool actsOnRobot(std::size_t index, int robot) const;
+  bool actsOnLink(std::size_t index, const LinkRef& link) const;
+  const LiveFault* liveFault(std::size_t index) const;
+  void endAt(std::size_t index);
+  void log(std::string text, bool warning = false);
+  ActionResult refuse(std::string message);
+  ActionResult done(std::string message);
+
+  scenarios::ScenarioDef scenario_;
+  std::unique_ptr<engine::Simulation> sim_;
+  std::unique_ptr<faults::FaultScheduler> scheduler_;
+  std::vector<LiveFault> liveFaults_;
+  std::vector<std::size_t> endedFileFaults_;
+  std::vector<engine::ReferenceHold> liveHolds_;
+  std::vector<LogEntry> log_;
+  int faultsAdded_ = 0;  // numbers live fault ids, 1, 2, ...
+};
+
+}  // namespace formsim::play

@@ -1,0 +1,50 @@
+# formsim::render — draws a WorldSnapshot with OpenGL 3.3 core (off screen through OSMesa,
+# or in any context that lends its GL functions), writes PNG frames and mp4 videos, and
+# draws the paper-style figure of a run. Reads the engine's snapshot, never Box2D.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Freetype REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(formsim_render STATIC
+  src/gl_functions.cpp
+  src/font_atlas.cpp
+  src/canvas.cpp
+  src/canvas_renderer.cpp
+  src/axes.cpp
+  src/camera.cpp
+  src/scene_world.cpp
+  src/scene_robots.cpp
+  src/scene_overlay.cpp
+  src/strip_chart.cpp
+  src/scene_history.cpp
+  src/scene_drawer.cpp
+  src/offscreen_context.cpp
+  src/png_io.cpp
+  src/frame_writer.cpp
+  src/video_writer.cpp
+  src/frame_clock.cpp
+  src/recorder.cpp
+  src/json_scan.cpp
+  src/run_data.cpp
+  src/plot_panels.cpp
+  src/plot.cpp
+  src/synthetic_scene.cpp
+)
+add_library(formsim::render ALIAS formsim_render)
+set_target_properties(formsim_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)
+target_include_directories(formsim_render PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(formsim_render
+  PUBLIC formsim_engine
+  PRIVATE PkgConfig::OSMESA Freetype::Freetype PNG::PNG Threads::Threads)
+# Fonts are looked up at run time; the project's assets/fonts is one of the places.
+target_compile_definitions(formsim_render PRIVATE FORMSIM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+# Example frames for docs/images, from the synthetic scenes.
+if(FORMSIM_BUILD_TESTS OR FORMSIM_BUILD_BENCH)
+  add_executable(formsim_render_examples tools/render_examples.cpp)
+  target_link_libraries(formsim_render_examples PRIVATE formsim_render)
+endif()

@@ -1,0 +1,233 @@
+#include "canvas.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace formsim::render {
+namespace {
+
+// Discs and strokes are rounded boxes too (a disc: radius = half size; a round-capped
+// stroke: a capsule), so most shapes share one shader and one draw call.
+// Dashed strokes have their own kind so that the common solid shapes skip the dash code.
+enum ShapeKind { kBoxShape = 0, kDashShape = 1, kTriangleShape = 2, kGlyphShape = 3 };
+
+}  // namespace
+
+Canvas::Canvas(FontAtlas* atlas) : atlas_(atlas), groups_(1, Group{0, ClipRect{}}) {}
+
+namespace {
+
+void setColor(float* out, Color c) {
+  out[0] = c.r;
+  out[1] = c.g;
+  out[2] = c.b;
+  out[3] = c.a;
+}
+
+ShapeInstance makeShape(ShapeKind kind, Point centre, Point half, float cosA, float sinA, float p0,
+                        float p1, Color fill, Color aux) {
+  ShapeInstance s{};
+  s.geometry[0] = centre.x();
+  s.geometry[1] = centre.y();
+  s.geometry[2] = half.x();
+  s.geometry[3] = half.y();
+  s.frame[0] = cosA;
+  s.frame[1] = sinA;
+  s.frame[2] = p0;
+  s.frame[3] = p1;
+  setColor(s.fill, fill);
+  setColor(s.aux, aux);
+  s.kind[0] = static_cast<float>(kind);
+  return s;
+}
+
+}  // namespace
+
+void Canvas::reset(int width, int height, Color background) {
+  width_ = width;
+  height_ = height;
+  background_ = background;
+  instances_.clear();
+  groups_.assign(1, Group{0, ClipRect{}});
+}
+
+void Canvas::setClip(ClipRect rect) { groups_.push_back({instances_.size(), rect}); }
+
+void Canvas::nextLayer() {
+  groups_.push_back({instances_.size(), groups_.empty() ? ClipRect{} : groups_.back().clip});
+}
+
+void Canvas::drawOrder(std::vector<std::uint32_t>& order, std::vector<Batch>& batches) const {
+  order.clear();
+  batches.clear();
+  order.reserve(instances_.size());
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    const std::size_t begin = groups_[g].start;
+    const std::size_t end = g + 1 < groups_.size() ? groups_[g + 1].start : instances_.size();
+    // Kind by kind, keeping the order added within each kind.
+    for (int kind = kBoxShape; kind <= kGlyphShape; ++kind) {
+      const std::size_t first = order.size();
+      for (std::size_t i = begin; i < end; ++i) {
+        if (static_cast<int>(instances_[i].kind[0]) == kind) {
+          order.push_back(static_cast<std::uint32_t>(i));
+        }
+      }
+      if (order.size() > first) {
+        batches.push_back({first, order.size() - first, groups_[g].clip, kind});
+      }
+    }
+  }
+}
+
+void Canvas::box(Point centre, Point halfSize, float angle, float radius, Color fill, Color outline,
+                 float outlineWidth) {
+  if (fill.a <= 0.0f && (outline.a <= 0.0f || outlineWidth <= 0.0f)) {
+    return;
+  }
+  radius = std::clamp(radius, 0.0f, std::min(halfSize.x(), halfSize.y()));
+  push(makeShape(kBoxShape, centre, halfSize, std::cos(angle), std::sin(angle), radius,
+                 outlineWidth, fill, outline));
+}
+
+void Canvas::rect(Point min, Point max, Color fill, float radius, Color outline,
+                  float outlineWidth) {
+  box((min + max) * 0.5f, (max - min).cwiseAbs() * 0.5f, 0.0f, radius, fill, outline, outlineWidth);
+}
+
+void Canvas::disc(Point centre, float radius, Color fill, Color outline, float outlineWidth) {
+  if (radius <= 0.0f) {
+    return;
+  }
+  push(makeShape(kBoxShape, centre, {radius, radius}, 1.0f, 0.0f, radius, outlineWidth, fill,
+                 outline));
+}
+
+void Canvas::ring(Point centre, float radius, float width, Color color) {
+  disc(centre, radius + 0.5f * width, Color{}, color, width);
+}
+
+void Canvas::line(Point a, Point b, const Stroke& stroke, float phase) {
+  Point d = b - a;
+  const float length = d.norm();
+  if (length < 1e-4f && stroke.cap == Cap::kButt) {
+    return;
+  }
+  d = length > 1e-4f ? Point(d / length) : Point(1.0f, 0.0f);
+  // Below a pixel, coverage is faked by alpha: thinner quads would alias.
+  float width = stroke.width;
+  Color color = stroke.color;
+  if (width < 1.0f) {
+    color.a *= std::max(width, 0.0f);
+    width = 1.0f;
+  }
+  const float hw = 0.5f * width;
+  const bool round = stroke.cap == Cap::kRound;
+  ShapeInstance s = makeShape(kBoxShape, (a + b) * 0.5f, {0.5f * length + (round ? hw : 0.0f), hw},
+                              d.x(), d.y(), round ? hw : 0.0f, 0.0f, color, Color{});
+  if (stroke.dash > 0.0f) {
+    s.kind[0] = static_cast<float>(kDashShape);
+    s.kind[1] = stroke.dash;
+    s.kind[2] = std::max(stroke.gap, 0.5f);
+    s.kind[3] = phase + 0.5f * length;  // dash phase at the shape's local x = 0
+  }
+  push(s);
+}
+
+void Canvas::polyline(std::span<const Point> points, const Stroke& stroke) {
+  float phase = 0.0f;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    line(points[i - 1], points[i], stroke, phase);
+    phase += (points[i] - points[i - 1]).norm();
+  }
+}
+
+void Canvas::arrowHead(Point tip, Point direction, float length, float halfWidth, Color color) {
+  const float n = direction.norm();
+  if (n < 1e-6f) {
+    return;
+  }
+  const Point d = direction / n;
+  push(makeShape(kTriangleShape, tip - d * (0.5f * length), {0.5f * length, halfWidth}, d.x(),
+                 d.y(), 0.0f, 0.0f, color, Color{}));
+}
+
+FontMetrics Canvas::metrics(float size, FontFace face) const {
+  if (atlas_ == nullptr) {
+    return {0.8f * size, 0.2f * size, 1.2f * size};
+  }
+  return atlas_->metrics(face, static_cast<int>(std::lround(size)));
+}
+
+float Canvas::measure(std::string_view utf8, float size, FontFace face) const {
+  if (atlas_ == nullptr) {
+    return 0.0f;
+  }
+  return atlas_->measure(face, static_cast<int>(std::lround(size)), utf8);
+}
+
+float Canvas::text(Point anchor, std::string_view utf8, const TextStyle& style) {
+  if (atlas_ == nullptr || utf8.empty()) {
+    return 0.0f;
+  }
+  const int size = static_cast<int>(std::lround(style.size));
+  const float width = atlas_->measure(style.face, size, utf8);
+  const FontMetrics m = atlas_->metrics(style.face, size);
+  float x = anchor.x();
+  if (style.h == HAlign::kCentre) {
+    x -= 0.5f * width;
+  }
+  if (style.h == HAlign::kRight) {
+    x -= width;
+  }
+  float baseline = anchor.y();
+  // Cap height of DejaVu Sans is 0.73 em: centring on it looks centred to the eye.
+  if (style.v == VAlign::kTop) {
+    baseline += m.ascender;
+  }
+  if (style.v == VAlign::kMiddle) {
+    baseline += 0.5f * 0.73f * static_cast<float>(size);
+  }
+  if (style.v == VAlign::kBottom) {
+    baseline -= m.descender;
+  }
+  const Point origin(std::round(x), std::round(baseline));
+  if (style.halo.a > 0.0f) {
+    const float pad = 0.3f * static_cast<float>(size);
+    const float capTop = origin.y() - 0.73f * static_cast<float>(size);
+    rect({origin.x() - pad, capTop - 0.6f * pad},
+         {origin.x() + width + pad, origin.y() + 0.6f * pad + 0.25f * size}, style.halo,
+         0.5f * pad + 2.0f);
+  }
+  glyphs(origin, utf8, style);
+  return width;
+}
+
+void Canvas::glyphs(Point origin, std::string_view utf8, const TextStyle& style) {
+  const int size = static_cast<int>(std::lround(style.size));
+  float pen = origin.x();
+  char32_t previous = 0;
+  for (std::size_t i = 0; i < utf8.size();) {
+    const char32_t cp = nextCodepoint(utf8, i);
+    if (previous != 0) {
+      pen += atlas_->kerning(style.face, size, previous, cp);
+    }
+    const Glyph& g = atlas_->glyph(style.face, size, cp);
+    if (g.width > 0) {
+      const float x0 = std::round(pen) + static_cast<float>(g.bearingX);
+      const float y0 = origin.y() - static_cast<float>(g.bearingY);
+      const Point half(0.5f * static_cast<float>(g.width), 0.5f * static_cast<float>(g.height));
+      ShapeInstance s = makeShape(kGlyphShape, Point(x0, y0) + half, half, 1.0f, 0.0f, 0.0f, 0.0f,
+                                  style.color, Color{});
+      // Atlas texel coordinates: the shader divides by the atlas size, which may still grow.
+      s.aux[0] = static_cast<float>(g.x);
+      s.aux[1] = static_cast<float>(g.y);
+      s.aux[2] = static_cast<float>(g.x + g.width);
+      s.aux[3] = static_cast<float>(g.y + g.height);
+      push(s);
+    }
+    pen += g.advance;
+    previous = cp;
+  }
+}
+
+}  // namespace formsim::render

@@ -1,0 +1,130 @@
+#pragma once
+// A list of anti-aliased 2-D shapes in pixel coordinates (origin top-left, y down),
+// built on the CPU and drawn by CanvasRenderer. Every shape is a quad whose fragment
+// shader evaluates a signed distance, so edges are smooth without multisampling.
+//
+// Drawing order: the canvas is cut into groups by nextLayer() and setClip(). Groups are
+// drawn in order; inside a group, all boxes (boxes, discs, solid strokes) first, then
+// dashed strokes, then triangles, then glyphs, each kind in the order added. So a layer
+// costs at most four draw calls however many shapes and labels it has (a software
+// rasteriser pays ~0.1 ms per draw call), and text always sits on top of its layer.
+
+#include <formsim/render/palette.hpp>
+
+#include "font_atlas.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace formsim::render {
+
+using Point = Eigen::Vector2f;  ///< px
+
+enum class Cap { kButt, kRound };
+
+struct Stroke {
+  float width = 1.0f;  ///< px
+  Color color;
+  Cap cap = Cap::kRound;
+  float dash = 0.0f;  ///< px, dash length including its rounded ends; 0: solid
+  float gap = 0.0f;   ///< px, between dashes
+};
+
+enum class HAlign { kLeft, kCentre, kRight };
+enum class VAlign { kBaseline, kTop, kMiddle, kBottom };
+
+struct TextStyle {
+  float size = 13.0f;  ///< px, em size
+  Color color;
+  FontFace face = FontFace::kRegular;
+  HAlign h = HAlign::kLeft;
+  VAlign v = VAlign::kBaseline;
+  Color halo;  ///< a rounded plate behind the text when its alpha > 0, for labels over busy ground
+
+  TextStyle() = default;
+  TextStyle(float size_, Color color_, FontFace face_ = FontFace::kRegular,
+            HAlign h_ = HAlign::kLeft, VAlign v_ = VAlign::kBaseline, Color halo_ = {})
+      : size(size_), color(color_), face(face_), h(h_), v(v_), halo(halo_) {}
+};
+
+struct ClipRect {
+  int x = 0, y = 0, width = 0, height = 0;  ///< px, top-left origin; width 0: no clip
+};
+
+/// One shape, as the renderer expands it into a quad.
+struct ShapeInstance {
+  float geometry[4];  ///< centre x, y; half extent x, y (px)
+  float frame[4];     ///< axis cos, sin; radius or cap; outline width
+  float fill[4];      ///< straight RGBA
+  float aux[4];       ///< outline RGBA, or glyph uv rectangle
+  float kind[4];  ///< kind (0 box, 1 dashed stroke, 2 triangle, 3 glyph); dash, gap, dash phase at
+                  ///< x = 0
+};
+
+class Canvas {
+ public:
+  explicit Canvas(FontAtlas* atlas = nullptr);
+
+  void reset(int width, int height, Color background);
+  int width() const { return width_; }
+  int height() const { return height_; }
+  Color background() const { return background_; }
+
+  /// Later shapes are clipped to `rect` until the next setClip (width 0 clears it).
+  /// Starts a new group, like nextLayer().
+  void setClip(ClipRect rect);
+  /// Later shapes are drawn over every shape added so far.
+  void nextLayer();
+
+  /// A rectangle turned by `angle` rad about its centre, corners rounded by `radius`.
+  void box(Point centre, Point halfSize, float angle, float radius, Color fill, Color outline = {},
+           float outlineWidth = 0.0f);
+  /// An axis-aligned rectangle from its corners.
+  void rect(Point min, Point max, Color fill, float radius = 0.0f, Color outline = {},
+            float outlineWidth = 0.0f);
+  void disc(Point centre, float radius, Color fill, Color outline = {}, float outlineWidth = 0.0f);
+  /// A circle outline whose stroke is centred on `radius`.
+  void ring(Point centre, float radius, float width, Color color);
+  /// A straight stroke. `phase` shifts the dash pattern (px), for polylines.
+  void line(Point a, Point b, const Stroke& stroke, float phase = 0.0f);
+  /// Consecutive strokes with one continuous dash pattern.
+  void polyline(std::span<const Point> points, const Stroke& stroke);
+  /// A filled triangle with its tip at `tip`, pointing along `direction`.
+  void arrowHead(Point tip, Point direction, float length, float halfWidth, Color color);
+
+  /// Lays out one line of UTF-8 text; returns its width (px). Needs an atlas.
+  float text(Point anchor, std::string_view utf8, const TextStyle& style);
+  float measure(std::string_view utf8, float size, FontFace face = FontFace::kRegular) const;
+  FontMetrics metrics(float size, FontFace face = FontFace::kRegular) const;
+
+  std::span<const ShapeInstance> instances() const { return instances_; }
+  /// One draw call: `count` shapes of one kind, from position `first` of the order.
+  struct Batch {
+    std::size_t first = 0, count = 0;
+    ClipRect clip;
+    int kind = 0;
+  };
+  /// The drawing order (indices into instances()) and its draw calls.
+  void drawOrder(std::vector<std::uint32_t>& order, std::vector<Batch>& batches) const;
+  FontAtlas* atlas() const { return atlas_; }
+
+ private:
+  void push(const ShapeInstance& shape) { instances_.push_back(shape); }
+  void glyphs(Point origin, std::string_view utf8, const TextStyle& style);
+
+  FontAtlas* atlas_;
+  int width_ = 0, height_ = 0;
+  Color background_;
+  std::vector<ShapeInstance> instances_;
+  struct Group {
+    std::size_t start;  // first instance of the group
+    ClipRect clip;
+  };
+  std::vector<Group> groups_;
+};
+
+}  // namespace formsim::render

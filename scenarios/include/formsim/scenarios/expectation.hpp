@@ -1,0 +1,140 @@
+#pragma once
+// [[expect]] entries: temporal assertions over a run's recorded metrics, each judged into
+// a measured value, its threshold and a margin (the robustness of signal temporal logic:
+// positive passes, negative fails, and its size says by how much, in the metric's unit;
+// for a recovery deadline, in seconds). The contract is in docs/expectations.md.
+
+#include <formsim/engine/metrics.hpp>
+#include <formsim/engine/records.hpp>
+#include <formsim/faults/scheduler.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace formsim::scenarios {
+
+/// Which robots an expectation watches.
+enum class RobotSelection {
+  kTeam,       ///< `robot` omitted: the team value (worst robot, or formation error)
+  kListed,     ///< `robot = 3` or `robot = [2, 3]`: each listed robot
+  kEach,       ///< `robot = "each"`: every robot
+  kFollowers,  ///< `robot = "followers"`: every robot that is not a leader at t = 0
+  kLeaders,    ///< `robot = "leaders"`: every leader at t = 0
+};
+
+/// What is computed over the window.
+enum class ExpectStatistic { kMax, kMean, kMin, kFinal };
+
+/// The kinds of test: a bound on a statistic of the window, or a recovery deadline.
+enum class ExpectTest {
+  kBelow,      ///< statistic <= threshold        (margin = threshold - value)
+  kAbove,      ///< statistic >= threshold        (margin = value - threshold)
+  kRecovery,   ///< below threshold within `within` s and for `hold` s (margin = within - time)
+};
+
+/// Which time of a fault a fault-relative window counts from.
+enum class FaultEdge {
+  kDefault,  ///< the fault's end when it has one, else its start
+  kStart,
+  kEnd,
+};
+
+struct ExpectationDef {
+  std::string name;           ///< `name`, or a description made from the other keys
+  engine::Metric metric = engine::Metric::kFormationError;
+  RobotSelection robots = RobotSelection::kTeam;
+  std::vector<int> robotIds;  ///< kListed: scenario robot ids, in file order
+  ExpectTest test = ExpectTest::kBelow;
+  ExpectStatistic statistic = ExpectStatistic::kMax;
+  double threshold = 0.0;     ///< in the metric's unit (m or rad)
+
+  /// The window, in s. Absolute unless `fault` is set; then counted from the fault's
+  /// `edge`. `to` < 0: the end of the run.
+  double from = 0.0;
+  double to = -1.0;
+  std::string fault;          ///< fault id the window is relative to; empty: absolute
+  FaultEdge edge = FaultEdge::kDefault;
+  bool during = false;        ///< the window is the fault's active interval [start, end)
+
+  double within = 0.0;        ///< kRecovery: s after the reference time
+  double hold = 0.0;          ///< kRecovery: s the metric must stay below the threshold
+
+  int sourceLine = 0;         ///< where it was defined, for messages
+};
+
+/// An expectation as judged after a run.
+struct ExpectationResult {
+  std::string name;
+  bool passed = false;
+  /// Not judged: the run does not reach the window (a shortened run, a fault that never
+  /// started). A skipped expectation counts as passed and has no value or margin.
+  bool skipped = false;
+  std::optional<double> value;   ///< the measured statistic, or the recovery time (s)
+  double threshold = 0.0;        ///< the bound, or the deadline `within` (s) for recovery
+  std::optional<double> margin;  ///< robustness: >= 0 passes
+  std::optional<int> robot;      ///< the deciding robot's id, when robots were watched
+  std::string note;              ///< why skipped, or why there is no value
+};
+
+/// True when no result failed.
+bool allPassed(std::span<const ExpectationResult> results);
+
+/// One recorded signal: a value per controller sample, NaN where the robot was not live.
+struct SampledSignal {
+  int robotId = 0;  ///< 0 for the team
+  std::vector<double> values;
+};
+
+/// The facts an expectation is judged on, beyond its signals.
+struct JudgementContext {
+  double period = 0.05;   ///< s between samples; sample k is at t = k * period
+  std::size_t samples = 0;  ///< samples recorded
+  const std::vector<faults::ScheduledFault>* faults = nullptr;  ///< the run's schedule
+};
+
+/// Judges one expectation on its signals (one for the team, one per watched robot).
+/// A conjunction over robots: the result is the worst robot's.
+ExpectationResult judgeExpectation(const ExpectationDef& def, std::span<const SampledSignal> signals,
+                                   const JudgementContext& context);
+
+/// Keeps, sample by sample, only the signals a scenario's expectations need: the team
+/// values of the metrics they name, and a robot's values only for the robots they watch,
+/// so memory stays bounded for large teams.
+class ExpectationRecorder {
+ public:
+  /// `robotIds` and `initialRoles` in SimulationDef robot order.
+  ExpectationRecorder(std::vector<ExpectationDef> expectations, const std::vector<int>& robotIds,
+                      const std::vector<engine::Role>& initialRoles, double period);
+
+  void add(const engine::SampleRecord& record);
+  /// Judges every expectation, in definition order.
+  std::vector<ExpectationResult> judge(const std::vector<faults::ScheduledFault>& schedule) const;
+  /// Signals kept (team and per robot), for tests of the memory bound.
+  std::size_t signalCount() const;
+
+ private:
+  struct Watch {
+    engine::Metric metric;
+    int robotIndex;  // -1: the team
+    SampledSignal signal;
+  };
+  int watchIndex(engine::Metric metric, int robotIndex, int robotId);
+
+  std::vector<ExpectationDef> expectations_;
+  std::vector<std::vector<int>> watchesOf_;  // per expectation, indices into watches_
+  std::vector<Watch> watches_;
+  double period_;
+  std::size_t samples_ = 0;
+};
+
+/// "max", "mean", "min" or "final".
+const char* statisticName(ExpectStatistic statistic);
+/// The name an expectation gets when it has no `name`, e.g.
+/// "formation_error_m max <= 0.01 for t in [10, end]" or
+/// "formation_error_m < 0.03 within 8 s after lost_leader starts (held 5 s)".
+std::string describeExpectation(const ExpectationDef& def);
+
+}  // namespace formsim::scenarios

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs formsim into a temporary prefix and builds tests/data/consumer against it.
+# Usage: install_test.sh BUILD_DIR SOURCE_DIR WORK_DIR [COMPILER_FLAGS]
+set -euo pipefail
+build=$1; source=$2; work=$3; flags=${4:-}
+rm -rf "$work"; mkdir -p "$work"
+prefix=$work/prefix
+
+cmake --install "$build" --prefix "$prefix" >"$work/install.log"
+for f in lib/cmake/formsim/formsimConfig.cmake lib/cmake/formsim/FormsimScenarioTests.cmake \
+         lib/libformsim_engine.a lib/libformsim_faults.a lib/libformsim_scenarios.a bin/formsim \
+         include/formsim/engine/simulation.hpp include/formsim/faults/scheduler.hpp \
+         include/formsim/scenarios/loader.hpp include/formsim/scenarios/expectation.hpp \
+         share/formsim/scenarios/paper/case1.toml share/formsim/scenarios/sweeps/loss_delay.sweep.toml; do
+  [ -e "$prefix/$f" ] || { echo "FAIL: not installed: $f"; exit 1; }
+done
+[ ! -e "$prefix/share/formsim/scenarios/src" ] || { echo "FAIL: module sources installed with the scenarios"; exit 1; }
+
+# Only the installed package, not this build tree, may be found.
+cmake -S "$source/tests/data/consumer" -B "$work/build" -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON \
+      -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" >"$work/configure.log" \
+  || { cat "$work/configure.log"; exit 1; }
+cmake --build "$work/build" -j2 >"$work/build.log" || { cat "$work/build.log"; exit 1; }
+
+out=$("$work/build/consumer" "$prefix/share/formsim/scenarios/paper/case1.toml" simulation.duration=12)
+echo "$out"
+echo "$out" | grep -Eq '^paper-case1: 240 samples, digest [0-9a-f]{16}, 2 expectations, all passed$' \
+  || { echo "FAIL: unexpected consumer output"; exit 1; }
+# formsim_add_scenario_tests from the package, running the installed formsim.
+ctest --test-dir "$work/build" --output-on-failure >"$work/ctest.log" || { cat "$work/ctest.log"; exit 1; }
+grep -q "100% tests passed, 0 tests failed out of 6" "$work/ctest.log" || { cat "$work/ctest.log"; exit 1; }
+echo "install + find_package consumer: ok"

@@ -1,0 +1,16 @@
+# Tests of formsim::render. They render with OSMesa (llvmpipe), so they need no display
+# and no GPU. Some tests reach into render/src for the canvas, which has no public header.
+formsim_add_test_binary(formsim_render_tests
+  SOURCES
+    camera_test.cpp
+    canvas_test.cpp
+    frame_clock_test.cpp
+    frame_writer_test.cpp
+    json_scan_test.cpp
+    plot_test.cpp
+    recorder_test.cpp
+    scene_drawer_test.cpp
+    scene_history_test.cpp
+    video_writer_test.cpp
+  LIBS formsim_render)
+target_include_directories(formsim_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)

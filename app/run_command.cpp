@@ -126,7 +126,14 @@ int runScenario(const RunArguments& args) {
   }
   if (args.digest) std::printf("%s\n", report.digest.c_str());
   if (!args.quiet) printSummaryTable(*scenario, runner.simulation(), report, outDir);
-  return kExitOk;
+  // A failed expectation is a failed run: the outputs are written, and the exit code says so.
+  for (const scenarios::ExpectationResult& e : report.expectations) {
+    if (e.passed) continue;
+    std::cerr << "formsim run: expectation failed: " << e.name;
+    if (e.value) std::cerr << " (measured " << *e.value << ", threshold " << e.threshold << ")";
+    std::cerr << "\n";
+  }
+  return report.passed() ? kExitOk : kExitFailure;
 }
 
 }  // namespace

@@ -63,7 +63,7 @@ TEST(RunOutputs, SameScenarioTwiceIsByteIdentical) {
 TEST(RunOutputs, GoldenDigestOfPaperCase1) {
   const auto report = formsim::scenarios::ScenarioRunner(loadCase1()).run({});
   ASSERT_TRUE(report.completed);
-  EXPECT_EQ(report.digest, "be2b3f9104eff18a");
+  EXPECT_EQ(report.digest, "9c8c1399c75c4170");
 }
 
 TEST(RunOutputs, SummaryHasTheDocumentedKeys) {

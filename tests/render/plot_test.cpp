@@ -58,8 +58,9 @@ TEST(PlotTest, ReadsColumnsByNameAndFaultsFromTheSummary) {
   ASSERT_EQ(run.robots.size(), 2u);
   EXPECT_EQ(run.robots[0].id, "7");
   EXPECT_EQ(run.robots[0].t.size(), 2u);
-  EXPECT_DOUBLE_EQ(run.robots[0].x[0], 2.0);
-  EXPECT_DOUBLE_EQ(run.robots[0].handX[0], 2.15);
+  // x, y are the hand point; without axle_x, axle_y the axle is 0.15 m behind it.
+  EXPECT_DOUBLE_EQ(run.robots[0].handX[0], 2.0);
+  EXPECT_DOUBLE_EQ(run.robots[0].x[0], 1.85);
   EXPECT_EQ(run.formationError.size(), 2u);
   ASSERT_EQ(run.faults.size(), 1u);
   EXPECT_LT(run.faults[0].tEnd, 0.0);

@@ -34,6 +34,10 @@ add_library(formsim_play_window STATIC
   window/live_recorder.cpp
   window/play_theme.cpp
   window/play_panels.cpp
+  window/play_panel_lists.cpp
+  window/play_overlay.cpp
+  window/play_input.cpp
+  window/play_commands.cpp
   window/play_window.cpp
 )
 target_include_directories(formsim_play_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

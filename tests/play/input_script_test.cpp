@@ -26,10 +26,14 @@ t=7 save
 t=7 save out.toml
 t=8 screenshot shot.png
 t=10 quit
+t=11 mouse_down 500 300 right
+t=11 mouse_move 510 290
+t=11 mouse_up right
+t=11 wheel 400 300 -2
 )",
                                     "s.txt");
   ASSERT_TRUE(p.ok()) << p.errors.front();
-  ASSERT_EQ(p.events.size(), 18u);
+  ASSERT_EQ(p.events.size(), 22u);
   EXPECT_EQ(p.events[0].command, ScriptCommand::kKey);
   EXPECT_EQ(p.events[0].key, "space");
   EXPECT_DOUBLE_EQ(p.events[0].t, 2.0);
@@ -57,12 +61,21 @@ t=10 quit
   EXPECT_EQ(p.events[15].file, "out.toml");
   EXPECT_EQ(p.events[16].file, "shot.png");
   EXPECT_EQ(p.events[17].command, ScriptCommand::kQuit);
+  EXPECT_EQ(p.events[18].command, ScriptCommand::kMouseDown);
+  EXPECT_EQ(p.events[18].button, 1);
+  EXPECT_DOUBLE_EQ(p.events[18].x, 500.0);
+  EXPECT_EQ(p.events[19].command, ScriptCommand::kMouseMove);
+  EXPECT_EQ(p.events[20].command, ScriptCommand::kMouseUp);
+  EXPECT_EQ(p.events[20].button, 1);
+  EXPECT_EQ(p.events[21].command, ScriptCommand::kWheel);
+  EXPECT_DOUBLE_EQ(p.events[21].speed, -2.0);
 }
 
 TEST(InputScript, ReportsEveryProblemWithItsLine) {
-  const ScriptParse p = parseScript("t=1 key nope\nkey space\nt=-1 quit\nt=2 action kill\nt=2 speed 64\nt=3 klik 1 2\n"
-                                    "t=3 action drop 1-2\n",
-                                    "bad.txt");
+  const ScriptParse p = parseScript(
+      "t=1 key nope\nkey space\nt=-1 quit\nt=2 action kill\nt=2 speed 64\nt=3 klik 1 2\n"
+      "t=3 action drop 1-2\n",
+      "bad.txt");
   ASSERT_EQ(p.errors.size(), 7u);
   EXPECT_NE(p.errors[0].find("bad.txt:1: unknown key `nope`"), std::string::npos) << p.errors[0];
   EXPECT_NE(p.errors[1].find("bad.txt:2:"), std::string::npos);

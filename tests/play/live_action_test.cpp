@@ -6,9 +6,10 @@ namespace formsim::play {
 namespace {
 
 TEST(LiveAction, NamesRoundTrip) {
-  for (ActionKind k : {ActionKind::kKill, ActionKind::kRestore, ActionKind::kMakeLeader, ActionKind::kMakeIntelligent,
-                       ActionKind::kMakeSimple, ActionKind::kDropLink, ActionKind::kRestoreLink,
-                       ActionKind::kHoldReference, ActionKind::kReleaseReference}) {
+  for (ActionKind k :
+       {ActionKind::kKill, ActionKind::kRestore, ActionKind::kMakeLeader,
+        ActionKind::kMakeIntelligent, ActionKind::kMakeSimple, ActionKind::kDropLink,
+        ActionKind::kRestoreLink, ActionKind::kHoldReference, ActionKind::kReleaseReference}) {
     EXPECT_EQ(actionFromName(actionName(k)), k) << actionName(k);
   }
   EXPECT_FALSE(actionFromName("explode"));

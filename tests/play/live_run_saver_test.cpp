@@ -63,7 +63,8 @@ LiveAction hold(double x, double y, double theta) {
 }
 
 fs::path tempFile(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("formsim_play_test_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("formsim_play_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir / name;
 }
@@ -83,8 +84,12 @@ TEST(LiveRunSaver, ASavedLiveRunReplaysBitForBit) {
   RecordDigest live;
   std::map<std::int64_t, std::vector<LiveAction>> script = {
       {40, {robot(ActionKind::kKill, 3)}},
-      {60, {robot(ActionKind::kMakeLeader, 4), link(ActionKind::kDropLink, 1, 2, engine::GraphKind::kEstimation)}},
-      {70, {robot(ActionKind::kKill, 1), robot(ActionKind::kRestore, 1)}},  // cancelled before it starts
+      {60,
+       {robot(ActionKind::kMakeLeader, 4),
+        link(ActionKind::kDropLink, 1, 2, engine::GraphKind::kEstimation)}},
+      {70,
+       {robot(ActionKind::kKill, 1),
+        robot(ActionKind::kRestore, 1)}},  // cancelled before it starts
       {90, {robot(ActionKind::kMakeSimple, 4)}},
       {100, {robot(ActionKind::kRestore, 3)}},
       {120, {link(ActionKind::kDropLink, 2, 3, engine::GraphKind::kControl)}},
@@ -93,7 +98,8 @@ TEST(LiveRunSaver, ASavedLiveRunReplaysBitForBit) {
       {360, {robot(ActionKind::kKill, 2)}},
   };
   // Dragging: a hold a sample from 200 to 240, then back to the trajectory at 260.
-  for (std::int64_t k = 200; k < 240; ++k) script[k].push_back(hold(0.01 * static_cast<double>(k - 200), 0.3, 0.2));
+  for (std::int64_t k = 200; k < 240; ++k)
+    script[k].push_back(hold(0.01 * static_cast<double>(k - 200), 0.3, 0.2));
   script[260].push_back({ActionKind::kReleaseReference});
   constexpr std::int64_t kEnd = 420;  // 21 s of the scenario's 60
   while (session.nextSample() < kEnd) {
@@ -140,7 +146,8 @@ TEST(LiveRunSaver, ASavedLiveRunReplaysBitForBit) {
   EXPECT_EQ(replayed.samples(), live.samples());
   EXPECT_EQ(replayed.hex(), live.hex());
   for (engine::Metric m : engine::kAllMetrics) {
-    const engine::MetricSummary a = session.simulation().teamSummary(m), b = runner.simulation().teamSummary(m);
+    const engine::MetricSummary a = session.simulation().teamSummary(m),
+                                b = runner.simulation().teamSummary(m);
     EXPECT_EQ(a.mean, b.mean) << engine::metricName(m);
     EXPECT_EQ(a.max, b.max) << engine::metricName(m);
     EXPECT_EQ(a.final, b.final) << engine::metricName(m);
@@ -150,7 +157,8 @@ TEST(LiveRunSaver, ASavedLiveRunReplaysBitForBit) {
 }
 
 TEST(LiveRunSaver, ARunThatReachedItsEndKeepsItsDurationAndHasNoFaultsTable) {
-  LiveSession session(load(std::string(FORMSIM_SCENARIO_DIR) + "/paper/case1.toml", {"simulation.duration=1"}));
+  LiveSession session(
+      load(std::string(FORMSIM_SCENARIO_DIR) + "/paper/case1.toml", {"simulation.duration=1"}));
   while (session.advance()) {
   }
   std::string text, error;

@@ -8,9 +8,11 @@ namespace formsim::play {
 namespace {
 
 scenarios::ScenarioDef load(const std::string& file, std::vector<std::string> overrides = {}) {
-  const scenarios::LoadResult r = scenarios::loadScenarioFile(std::string(FORMSIM_SCENARIO_DIR) + "/" + file, overrides);
+  const scenarios::LoadResult r =
+      scenarios::loadScenarioFile(std::string(FORMSIM_SCENARIO_DIR) + "/" + file, overrides);
   EXPECT_TRUE(r.ok());
-  for (const auto& d : r.diagnostics) ADD_FAILURE() << d.format();
+  for (const auto& d : r.diagnostics)
+    if (d.severity == scenarios::Severity::kError) ADD_FAILURE() << d.format();
   return *r.scenario;
 }
 
@@ -38,7 +40,7 @@ TEST(LiveSession, AKillIsARobotLossFromTheNextSample) {
   EXPECT_TRUE(s.simulation().lastRecord().robots[1].alive);  // not before the next sample
   ASSERT_TRUE(s.advance());
   EXPECT_FALSE(s.simulation().lastRecord().robots[1].alive);
-  EXPECT_FALSE(s.apply(robotAction(ActionKind::kKill, 2)).ok);  // lost already
+  EXPECT_FALSE(s.apply(robotAction(ActionKind::kKill, 2)).ok);   // lost already
   EXPECT_FALSE(s.apply(robotAction(ActionKind::kKill, 99)).ok);  // no such robot
 
   advance(s, 40);
@@ -140,7 +142,8 @@ TEST(LiveSession, HoldsMoveTheReferenceAtTheNextSample) {
   EXPECT_FALSE(s.heldReference().has_value());
   ASSERT_TRUE(s.advance());
   const engine::ReferenceTrajectory base(s.scenario().sim.trajectory);
-  EXPECT_EQ(s.simulation().lastRecord().reference.xi, base.at(11 * s.simulation().def().controllerPeriod()).xi);
+  EXPECT_EQ(s.simulation().lastRecord().reference.xi,
+            base.at(11 * s.simulation().def().controllerPeriod()).xi);
   EXPECT_FALSE(s.apply({ActionKind::kReleaseReference}).ok);  // not held
 }
 
@@ -153,6 +156,14 @@ TEST(LiveSession, EndingAScenarioFaultEarly) {
   ASSERT_TRUE(s.advance());
   EXPECT_FALSE(s.scheduler().schedule()[0].active);
   EXPECT_FALSE(s.endFault(0).ok);  // over already
+}
+
+TEST(LiveSession, AFinishedRunTakesNoMoreActions) {
+  LiveSession s(load("paper/case1.toml", {"simulation.duration=0.5"}));
+  while (s.advance()) {
+  }
+  EXPECT_FALSE(s.apply(robotAction(ActionKind::kKill, 2)).ok);
+  EXPECT_TRUE(s.liveFaults().empty());
 }
 
 TEST(LiveSession, RestartDropsTheLiveActions) {

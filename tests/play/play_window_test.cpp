@@ -40,11 +40,14 @@ int countColour(const render::Image& image, render::Color c, int x0, int x1, int
 }
 
 TEST(PlayWindow, AScriptedSessionUnderXvfbSavesItsFaultsAndItsPicture) {
-  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
-  const fs::path dir = fs::temp_directory_path() / ("formsim_play_window_" + std::to_string(::getpid()));
+  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir =
+      fs::temp_directory_path() / ("formsim_play_window_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const fs::path script = dir / "input.txt", shot = dir / "last.png", saved = dir / "live.toml", log = dir / "log.txt";
+  const fs::path script = dir / "input.txt", shot = dir / "last.png", saved = dir / "live.toml",
+                 log = dir / "log.txt";
   std::ofstream(script) << "# paper case 1: leader 1, intelligent followers 2, 3, 4\n"
                            "t=0 speed 8\n"
                            "t=1.0 click 0.3 0.42\n"  // robot 2's chassis
@@ -58,10 +61,14 @@ TEST(PlayWindow, AScriptedSessionUnderXvfbSavesItsFaultsAndItsPicture) {
                            "frame=+3 key s\n"
                            "frame=+3 key space\n"
                            "t=6 quit\n";
-  const std::string command = "LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s '-screen 0 1280x800x24' '" FORMSIM_BINARY
-                              "' play '" FORMSIM_SCENARIO_DIR "/paper/case1.toml' --size 1280x720 --script '" +
-                              script.string() + "' --screenshot '" + shot.string() + "' --save '" + saved.string() +
-                              "' --stats > '" + log.string() + "' 2>&1";
+  // Mesa, GLFW and fontconfig keep memory to the end; a sanitizer build must not call that a leak
+  // of ours.
+  const std::string command =
+      "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" LIBGL_ALWAYS_SOFTWARE=1 "
+      "xvfb-run -a -s '-screen 0 1280x800x24' '" FORMSIM_BINARY "' play '" FORMSIM_SCENARIO_DIR
+      "/paper/case1.toml' --size 1280x720 --script '" +
+      script.string() + "' --screenshot '" + shot.string() + "' --save '" + saved.string() +
+      "' --stats > '" + log.string() + "' 2>&1";
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command << "\n" << readAll(log);
 

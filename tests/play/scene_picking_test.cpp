@@ -31,7 +31,8 @@ TEST(ScenePicking, TheStraightControlLinkAndTheBowedEstimationLink) {
   Pick p = pickAt(s, {1.0, 0.01}, {0.05, 0.0, true});
   ASSERT_EQ(p.kind, Pick::Kind::kLink);
   EXPECT_EQ(p.link, (LinkRef{9, 7, engine::GraphKind::kControl}));
-  // The estimation link 7 -> 9 bows to the right of its direction: below, by 0.16 * 2 / 2 at the middle.
+  // The estimation link 7 -> 9 bows to the right of its direction: below, by 0.16 * 2 / 2 at the
+  // middle.
   p = pickAt(s, {1.0, -0.16}, {0.03, 0.0, true});
   ASSERT_EQ(p.kind, Pick::Kind::kLink);
   EXPECT_EQ(p.link, (LinkRef{7, 9, engine::GraphKind::kEstimation}));

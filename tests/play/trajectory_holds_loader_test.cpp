@@ -18,6 +18,8 @@ speed = 0.1
 [[robots]]
 id = 1
 role = "leader"
+offset = [0.0, 0.0]
+start = [-0.15, 0.0, 0.0]
 )";
 
 TEST(TrajectoryHolds, AreRead) {

@@ -32,7 +32,8 @@ std::optional<int> integer(const std::string& text) {
   char* end = nullptr;
   errno = 0;
   const long v = std::strtol(text.c_str(), &end, 10);
-  if (end != text.c_str() + text.size() || errno != 0 || v < -1000000000L || v > 1000000000L) return std::nullopt;
+  if (end != text.c_str() + text.size() || errno != 0 || v < -1000000000L || v > 1000000000L)
+    return std::nullopt;
   return static_cast<int>(v);
 }
 
@@ -71,7 +72,9 @@ class LineParser {
     const std::string& command = w_[1];
     if (command == "key") return parseKey();
     if (command == "click" || command == "drag" || command == "click_px") {
-      e_.command = command == "click" ? ScriptCommand::kClick : command == "drag" ? ScriptCommand::kDrag : ScriptCommand::kClickPx;
+      e_.command = command == "click"  ? ScriptCommand::kClick
+                   : command == "drag" ? ScriptCommand::kDrag
+                                       : ScriptCommand::kClickPx;
       if (!args(2, 2)) return "`" + command + "` takes X Y";
       const auto x = number(w_[2]), y = number(w_[3]);
       if (!x || !y) return "`" + command + "`: X and Y must be numbers";
@@ -80,6 +83,10 @@ class LineParser {
       return {};
     }
     if (command == "action") return parseAction();
+    if (command == "mouse_down" || command == "mouse_move" || command == "mouse_up" ||
+        command == "wheel") {
+      return parsePointer(command);
+    }
     if (command == "speed") {
       e_.command = ScriptCommand::kSpeed;
       const auto s = args(1, 1) ? number(w_[2]) : std::nullopt;
@@ -110,17 +117,65 @@ class LineParser {
       e_.command = ScriptCommand::kQuit;
       return args(0, 0) ? std::string() : "`quit` takes no arguments";
     }
-    return "unknown command `" + command + "` (key, click, click_px, action, drag, speed, select, save, screenshot, quit)";
+    return "unknown command `" + command +
+           "` (key, click, click_px, action, drag, speed, select, save, screenshot, quit, "
+           "mouse_down, mouse_move, "
+           "mouse_up, wheel)";
   }
 
  private:
-  bool args(std::size_t least, std::size_t most) const { return w_.size() >= 2 + least && w_.size() <= 2 + most; }
+  bool args(std::size_t least, std::size_t most) const {
+    return w_.size() >= 2 + least && w_.size() <= 2 + most;
+  }
+
+  std::string parsePointer(const std::string& command) {
+    e_.command = command == "mouse_down"   ? ScriptCommand::kMouseDown
+                 : command == "mouse_move" ? ScriptCommand::kMouseMove
+                 : command == "mouse_up"   ? ScriptCommand::kMouseUp
+                                           : ScriptCommand::kWheel;
+    auto button = [this](const std::string& name) {
+      if (name == "left")
+        e_.button = 0;
+      else if (name == "right")
+        e_.button = 1;
+      else if (name == "middle")
+        e_.button = 2;
+      else
+        return false;
+      return true;
+    };
+    if (e_.command == ScriptCommand::kMouseUp) {
+      e_.x = e_.y = -1.0;  // stays where it is
+      if (!args(0, 1) || (w_.size() == 3 && !button(w_[2])))
+        return "`mouse_up` takes [left|right|middle]";
+      return {};
+    }
+    const std::size_t most = e_.command == ScriptCommand::kMouseMove ? 2 : 3;
+    if (!args(2, most)) {
+      return e_.command == ScriptCommand::kWheel
+                 ? "`wheel` takes X Y CLICKS"
+                 : "`" + command + "` takes X Y" + (most == 3 ? " [left|right|middle]" : "");
+    }
+    const auto x = number(w_[2]), y = number(w_[3]);
+    if (!x || !y) return "`" + command + "`: X and Y must be numbers";
+    e_.x = *x;
+    e_.y = *y;
+    if (e_.command == ScriptCommand::kWheel) {
+      const auto clicks = w_.size() == 5 ? number(w_[4]) : std::nullopt;
+      if (!clicks) return "`wheel` takes X Y CLICKS";
+      e_.speed = *clicks;
+    } else if (w_.size() == 5 && !button(w_[4])) {
+      return "button must be left, right or middle, got `" + w_[4] + "`";
+    }
+    return {};
+  }
 
   std::string parseKey() {
     e_.command = ScriptCommand::kKey;
     if (!args(1, 1)) return "`key` takes one key name";
     std::string name = w_[2];
-    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(name.begin(), name.end(), name.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     const auto& names = scriptKeyNames();
     if (std::find(names.begin(), names.end(), name) == names.end()) {
       std::string list;
@@ -135,7 +190,9 @@ class LineParser {
     e_.command = ScriptCommand::kAction;
     if (w_.size() < 3) return "`action` takes an action name";
     const auto kind = actionFromName(w_[2]);
-    if (!kind) return "unknown action `" + w_[2] + "` (kill, restore, leader, intelligent, simple, drop, restore_link, hold, release)";
+    if (!kind)
+      return "unknown action `" + w_[2] +
+             "` (kill, restore, leader, intelligent, simple, drop, restore_link, hold, release)";
     LiveAction& a = e_.action;
     a.kind = *kind;
     const std::size_t n = w_.size() - 3;  // arguments after the name
@@ -184,9 +241,9 @@ class LineParser {
 }  // namespace
 
 const std::vector<std::string>& scriptKeyNames() {
-  static const std::vector<std::string> kNames = {"space", "s",   "plus", "minus", "r",     "f",   "h",
-                                                  "k",     "u",   "l",    "i",     "o",     "d",   "g",
-                                                  "tab",   "escape", "0", "v",     "ctrl+s", "ctrl+q"};
+  static const std::vector<std::string> kNames = {
+      "space", "s", "plus", "minus", "r",   "f",      "h", "k", "u",      "l",
+      "i",     "o", "d",    "g",     "tab", "escape", "0", "v", "ctrl+s", "ctrl+q"};
   return kNames;
 }
 

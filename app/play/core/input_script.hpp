@@ -15,6 +15,11 @@
 //   t=6 select 3                 select a robot by id
 //   t=7 save [FILE]              save the live run (default: --save, else NAME-live.toml)
 //   t=8 screenshot FILE.png      save the window's next frame
+//   t=9 mouse_down 500 300 left  the pointer, in window pixels from the top left, as a
+//   t=9 mouse_move 560 280       person moves it: press a button (left, right, middle;
+//   t=9 mouse_up left            default left), move, release; `wheel X Y CLICKS` turns
+//   t=9 wheel 400 300 2          the wheel (positive zooms in) with the pointer at X, Y.
+//                                Once a script moves the pointer, the real one is ignored
 //   frame=120 key space          `frame=N` instead of `t=`: at window frame N (counted
 //                                from 0), for input while the simulation is paused;
 //   frame=+5 key s               `frame=+N`: N frames after the previous event ran
@@ -32,21 +37,37 @@
 
 namespace formsim::play {
 
-enum class ScriptCommand { kKey, kClick, kClickPx, kAction, kDrag, kSpeed, kSelect, kSave, kScreenshot, kQuit };
+enum class ScriptCommand {
+  kKey,
+  kClick,
+  kClickPx,
+  kAction,
+  kDrag,
+  kSpeed,
+  kSelect,
+  kSave,
+  kScreenshot,
+  kQuit,
+  kMouseDown,
+  kMouseMove,
+  kMouseUp,
+  kWheel,
+};
 
 struct ScriptEvent {
-  int line = 0;               ///< 1-based, for messages
-  bool atFrame = false;       ///< false: at simulated time `t`; true: at window frame `frame`
-  double t = 0.0;             ///< s
+  int line = 0;          ///< 1-based, for messages
+  bool atFrame = false;  ///< false: at simulated time `t`; true: at window frame `frame`
+  double t = 0.0;        ///< s
   long frame = 0;
-  bool relativeFrame = false; ///< `frame=+N`: counted from the frame the previous event ran in
+  bool relativeFrame = false;  ///< `frame=+N`: counted from the frame the previous event ran in
   ScriptCommand command = ScriptCommand::kQuit;
-  std::string key;            ///< kKey: the key's name, lower case
-  double x = 0.0, y = 0.0;    ///< kClick, kDrag: m; kClickPx: px
-  LiveAction action;          ///< kAction
-  double speed = 1.0;         ///< kSpeed
-  int robotId = 0;            ///< kSelect
-  std::string file;           ///< kSave (may be empty), kScreenshot
+  std::string key;          ///< kKey: the key's name, lower case
+  double x = 0.0, y = 0.0;  ///< kClick, kDrag: m; kClickPx: px
+  LiveAction action;        ///< kAction
+  double speed = 1.0;       ///< kSpeed; kWheel: clicks of the wheel
+  int button = 0;           ///< kMouseDown, kMouseUp: 0 left, 1 right, 2 middle
+  int robotId = 0;          ///< kSelect
+  std::string file;         ///< kSave (may be empty), kScreenshot
 };
 
 struct ScriptParse {

@@ -47,7 +47,9 @@ bool addsFault(ActionKind kind) {
   }
 }
 
-std::string linkName(const LinkRef& link) { return std::to_string(link.fromId) + "->" + std::to_string(link.toId); }
+std::string linkName(const LinkRef& link) {
+  return std::to_string(link.fromId) + "->" + std::to_string(link.toId);
+}
 
 std::string_view graphName(engine::GraphKind graph) {
   return graph == engine::GraphKind::kEstimation ? "estimation" : "control";
@@ -74,15 +76,16 @@ faults::FaultDef liveFaultDef(const LiveAction& action, std::string id, double s
     case ActionKind::kMakeIntelligent:
     case ActionKind::kMakeSimple:
       def.kind = faults::FaultKind::kLeaderRemove;
-      def.followerKind =
-          action.kind == ActionKind::kMakeSimple ? engine::Role::kSimple : engine::Role::kIntelligent;
+      def.followerKind = action.kind == ActionKind::kMakeSimple ? engine::Role::kSimple
+                                                                : engine::Role::kIntelligent;
       def.targets = {robot};
       break;
     case ActionKind::kDropLink: {
       def.kind = faults::FaultKind::kLinkDropout;
       def.dropout = faults::DropoutMode::kWindow;
-      def.graph = action.link.graph == engine::GraphKind::kEstimation ? faults::GraphSelection::kEstimation
-                                                                       : faults::GraphSelection::kControl;
+      def.graph = action.link.graph == engine::GraphKind::kEstimation
+                      ? faults::GraphSelection::kEstimation
+                      : faults::GraphSelection::kControl;
       faults::TargetSpec edge;
       edge.kind = faults::TargetSpec::Kind::kEdge;
       edge.from = action.link.fromId;

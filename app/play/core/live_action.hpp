@@ -39,10 +39,10 @@ struct LiveAction {
   LiveAction(ActionKind k) : kind(k) {}  // NOLINT: implicit, so that {kind} reads as the action
 
   ActionKind kind = ActionKind::kKill;
-  int robotId = 0;                     ///< robot actions
-  LinkRef link;                        ///< link actions
-  engine::Vec2 position{0.0, 0.0};     ///< m, kHoldReference
-  double theta = 0.0;                  ///< rad, kHoldReference
+  int robotId = 0;                  ///< robot actions
+  LinkRef link;                     ///< link actions
+  engine::Vec2 position{0.0, 0.0};  ///< m, kHoldReference
+  double theta = 0.0;               ///< rad, kHoldReference
 };
 
 /// The names used by input scripts and logs: "kill", "restore", "leader", "intelligent",

@@ -20,18 +20,24 @@ using faults::FaultKind;
 
 std::string_view lossModeName(faults::LossMode mode) {
   switch (mode) {
-    case faults::LossMode::kHalt: return "halt";
-    case faults::LossMode::kSilent: return "silent";
-    case faults::LossMode::kFrozen: return "frozen";
+    case faults::LossMode::kHalt:
+      return "halt";
+    case faults::LossMode::kSilent:
+      return "silent";
+    case faults::LossMode::kFrozen:
+      return "frozen";
   }
   return "halt";
 }
 
 std::string_view graphSelectionName(faults::GraphSelection graph) {
   switch (graph) {
-    case faults::GraphSelection::kEstimation: return "estimation";
-    case faults::GraphSelection::kControl: return "control";
-    case faults::GraphSelection::kBoth: return "both";
+    case faults::GraphSelection::kEstimation:
+      return "estimation";
+    case faults::GraphSelection::kControl:
+      return "control";
+    case faults::GraphSelection::kBoth:
+      return "both";
   }
   return "both";
 }
@@ -44,13 +50,15 @@ toml::table faultTable(const faults::ScheduledFault& f, double period) {
   out.insert("id", d.id);
   out.insert("kind", std::string(faults::faultKindName(d.kind)));
   out.insert("at", static_cast<double>(f.startSample) * period);
-  if (f.endSample >= 0) out.insert("duration", static_cast<double>(f.endSample - f.startSample) * period);
+  if (f.endSample >= 0)
+    out.insert("duration", static_cast<double>(f.endSample - f.startSample) * period);
   toml::array targets;
   for (const faults::TargetSpec& t : d.targets) {
     if (t.kind == faults::TargetSpec::Kind::kRobot) {
       targets.push_back(static_cast<std::int64_t>(t.robotId));
     } else if (t.kind == faults::TargetSpec::Kind::kEdge) {
-      targets.push_back(std::to_string(t.from) + (t.bothWays ? "<->" : "->") + std::to_string(t.to));
+      targets.push_back(std::to_string(t.from) + (t.bothWays ? "<->" : "->") +
+                        std::to_string(t.to));
     }
   }
   if (!targets.empty()) out.insert("targets", std::move(targets));
@@ -63,7 +71,8 @@ toml::table faultTable(const faults::ScheduledFault& f, double period) {
       out.insert("mode", "window");
       break;
     case FaultKind::kLeaderRemove:
-      out.insert("follower_kind", d.followerKind == engine::Role::kSimple ? "simple" : "intelligent");
+      out.insert("follower_kind",
+                 d.followerKind == engine::Role::kSimple ? "simple" : "intelligent");
       break;
     default:
       break;
@@ -103,12 +112,14 @@ std::string shortestFloats(const std::string& text) {
   std::size_t i = 0;
   const std::size_t n = text.size();
   while (i < n) {
-    const std::size_t end = std::min(n, text.find('\n', i) == std::string::npos ? n : text.find('\n', i) + 1);
+    const std::size_t end =
+        std::min(n, text.find('\n', i) == std::string::npos ? n : text.find('\n', i) + 1);
     const std::string_view line(text.data() + i, end - i);
     // Values only: after the first '=' of a key line; headers, comments and keys stay.
     std::size_t eq = line.find('=');
     const std::size_t first = line.find_first_not_of(" \t");
-    if (first == std::string_view::npos || line[first] == '#' || line[first] == '[' || eq == std::string_view::npos) {
+    if (first == std::string_view::npos || line[first] == '#' || line[first] == '[' ||
+        eq == std::string_view::npos) {
       out.append(line);
       i = end;
       continue;
@@ -134,19 +145,24 @@ std::string shortestFloats(const std::string& text) {
         ++k;
         continue;
       }
-      const bool starts = (c >= '0' && c <= '9') || ((c == '-' || c == '+') && k + 1 < line.size() && line[k + 1] >= '0' && line[k + 1] <= '9');
-      const bool boundary = k == eq + 1 || line[k - 1] == ' ' || line[k - 1] == '[' || line[k - 1] == ',';
+      const bool starts =
+          (c >= '0' && c <= '9') || ((c == '-' || c == '+') && k + 1 < line.size() &&
+                                     line[k + 1] >= '0' && line[k + 1] <= '9');
+      const bool boundary =
+          k == eq + 1 || line[k - 1] == ' ' || line[k - 1] == '[' || line[k - 1] == ',';
       if (!starts || !boundary) {
         out += c;
         ++k;
         continue;
       }
       std::size_t e = k + 1;
-      while (e < line.size() && (std::isalnum(static_cast<unsigned char>(line[e])) || line[e] == '.' || line[e] == '-' ||
-                                 line[e] == '+' || line[e] == '_'))
+      while (e < line.size() &&
+             (std::isalnum(static_cast<unsigned char>(line[e])) || line[e] == '.' ||
+              line[e] == '-' || line[e] == '+' || line[e] == '_'))
         ++e;
       const std::string token(line.substr(k, e - k));
-      const bool isFloat = token.find_first_of(".eE") != std::string::npos && token.find('_') == std::string::npos &&
+      const bool isFloat = token.find_first_of(".eE") != std::string::npos &&
+                           token.find('_') == std::string::npos &&
                            token.find(':') == std::string::npos;
       double value = 0.0;
       char* parsedEnd = nullptr;
@@ -203,7 +219,8 @@ bool liveRunToml(const LiveSession& session, std::string& text, std::string& err
       entry->insert_or_assign("at", static_cast<double>(sim.def().totalSamples() + 1) * period);
       entry->erase("duration");
     } else {
-      entry->insert_or_assign("duration", static_cast<double>(f.endSample - f.startSample) * period);
+      entry->insert_or_assign("duration",
+                              static_cast<double>(f.endSample - f.startSample) * period);
     }
   }
   for (const LiveFault& live : session.liveFaults()) {
@@ -239,14 +256,17 @@ bool liveRunToml(const LiveSession& session, std::string& text, std::string& err
   out << "# Saved by `formsim play` from " << scenario.sourcePath << " at t = " << when << " s";
   for (const std::string& o : scenario.overrides) out << " --set " << o;
   out << ".\n"
-      << "# Replays the live run exactly: live actions are the [[faults]] whose ids start with \"live\"\n"
-      << "# and the [[trajectory.holds]]. Written by toml++: the original comments and layout are lost.\n\n"
+      << "# Replays the live run exactly: live actions are the [[faults]] whose ids start with "
+         "\"live\"\n"
+      << "# and the [[trajectory.holds]]. Written by toml++: the original comments and layout are "
+         "lost.\n\n"
       << toml::toml_formatter(root) << "\n";
   text = shortestFloats(out.str());
   return true;
 }
 
-bool saveLiveRun(const LiveSession& session, const std::filesystem::path& file, std::string& error) {
+bool saveLiveRun(const LiveSession& session, const std::filesystem::path& file,
+                 std::string& error) {
   std::string text;
   if (!liveRunToml(session, text, error)) return false;
   std::filesystem::path partial = file;

@@ -14,7 +14,8 @@ using faults::FaultKind;
 // builds it, so that a live run and its replay start from the same definition.
 engine::SimulationDef modelFor(const scenarios::ScenarioDef& s) {
   engine::SimulationDef def = s.sim;
-  def.messageHistory = std::max(def.messageHistory, faults::FaultScheduler::requiredMessageHistory(def, s.faults));
+  def.messageHistory =
+      std::max(def.messageHistory, faults::FaultScheduler::requiredMessageHistory(def, s.faults));
   return def;
 }
 
@@ -24,9 +25,12 @@ bool contains(const std::vector<int>& list, int value) {
 
 std::string roleName(engine::Role role) {
   switch (role) {
-    case engine::Role::kLeader: return "leader";
-    case engine::Role::kIntelligent: return "intelligent follower";
-    case engine::Role::kSimple: return "simple follower";
+    case engine::Role::kLeader:
+      return "leader";
+    case engine::Role::kIntelligent:
+      return "intelligent follower";
+    case engine::Role::kSimple:
+      return "simple follower";
   }
   return "?";
 }
@@ -39,7 +43,9 @@ std::string seconds(double t) {
 
 }  // namespace
 
-LiveSession::LiveSession(scenarios::ScenarioDef scenario) : scenario_(std::move(scenario)) { build(); }
+LiveSession::LiveSession(scenarios::ScenarioDef scenario) : scenario_(std::move(scenario)) {
+  build();
+}
 
 LiveSession::~LiveSession() = default;
 
@@ -62,8 +68,8 @@ bool LiveSession::advance() {
   if (sim_->finished()) return false;
   sim_->advance(scheduler_.get());
   for (const faults::FaultEvent& e : scheduler_->takeEvents()) {
-    std::string text = std::string(e.start ? "fault starts: " : "fault ends: ") + e.fault->def.id + " (" +
-                       std::string(faults::faultKindName(e.fault->def.kind)) + ")";
+    std::string text = std::string(e.start ? "fault starts: " : "fault ends: ") + e.fault->def.id +
+                       " (" + std::string(faults::faultKindName(e.fault->def.kind)) + ")";
     log_.push_back({e.t, std::move(text), e.start});
   }
   for (const engine::SimEvent& e : sim_->takeEvents()) {
@@ -74,7 +80,8 @@ bool LiveSession::advance() {
         if (e.spanningTree) {
           log_.push_back({e.t, "topology: every robot reaches a leader", false});
         } else {
-          log_.push_back({e.t, "topology: cut off from every leader: " + (ids.empty() ? "-" : ids), true});
+          log_.push_back(
+              {e.t, "topology: cut off from every leader: " + (ids.empty() ? "-" : ids), true});
         }
         break;
       case engine::EventKind::kIsolated:
@@ -95,8 +102,9 @@ double LiveSession::nextSampleTime() const {
 int LiveSession::linkIndex(const LinkRef& link) const {
   const int from = robotIndex(link.fromId), to = robotIndex(link.toId);
   if (from < 0 || to < 0) return -1;
-  const engine::Digraph& graph =
-      link.graph == engine::GraphKind::kEstimation ? sim_->def().estimationGraph : sim_->def().controlGraph;
+  const engine::Digraph& graph = link.graph == engine::GraphKind::kEstimation
+                                     ? sim_->def().estimationGraph
+                                     : sim_->def().controlGraph;
   const auto edges = graph.edges();
   for (std::size_t e = 0; e < edges.size(); ++e)
     if (edges[e].from == from && edges[e].to == to) return static_cast<int>(e);
@@ -129,8 +137,9 @@ bool LiveSession::actsOnLink(std::size_t index, const LinkRef& link) const {
   const faults::ScheduledFault& f = scheduler_->schedule()[index];
   if (f.active) {
     const int e = linkIndex(link);
-    return e >= 0 &&
-           contains(link.graph == engine::GraphKind::kEstimation ? f.estimationLinks : f.controlLinks, e);
+    return e >= 0 && contains(link.graph == engine::GraphKind::kEstimation ? f.estimationLinks
+                                                                           : f.controlLinks,
+                              e);
   }
   const LiveFault* live = liveFault(index);
   return live != nullptr && live->action.kind == ActionKind::kDropLink && live->action.link == link;
@@ -162,10 +171,14 @@ engine::Role LiveSession::intendedRole(int index) const {
   for (auto it = liveFaults_.rbegin(); it != liveFaults_.rend(); ++it) {
     if (!inForce(it->index) || robotIndex(it->action.robotId) != index) continue;
     switch (it->action.kind) {
-      case ActionKind::kMakeLeader: return engine::Role::kLeader;
-      case ActionKind::kMakeIntelligent: return engine::Role::kIntelligent;
-      case ActionKind::kMakeSimple: return engine::Role::kSimple;
-      default: break;
+      case ActionKind::kMakeLeader:
+        return engine::Role::kLeader;
+      case ActionKind::kMakeIntelligent:
+        return engine::Role::kIntelligent;
+      case ActionKind::kMakeSimple:
+        return engine::Role::kSimple;
+      default:
+        break;
     }
   }
   return sim_->role(index);
@@ -193,9 +206,11 @@ std::optional<engine::ReferenceHold> LiveSession::heldReference() const {
 std::string LiveSession::newFaultId(const LiveAction& action) const {
   std::string target = action.kind == ActionKind::kDropLink
                            ? std::string(graphName(action.link.graph)).substr(0, 3) + "_" +
-                                 std::to_string(action.link.fromId) + "-" + std::to_string(action.link.toId)
+                                 std::to_string(action.link.fromId) + "-" +
+                                 std::to_string(action.link.toId)
                            : std::to_string(action.robotId);
-  std::string id = "live" + std::to_string(faultsAdded_ + 1) + "_" + std::string(actionName(action.kind)) + "_" + target;
+  std::string id = "live" + std::to_string(faultsAdded_ + 1) + "_" +
+                   std::string(actionName(action.kind)) + "_" + target;
   auto taken = [this](const std::string& name) {
     for (const faults::ScheduledFault& f : scheduler_->schedule())
       if (f.def.id == name) return true;
@@ -222,7 +237,9 @@ void LiveSession::endAt(std::size_t index) {
   }
 }
 
-void LiveSession::log(std::string text, bool warning) { log_.push_back({nextSampleTime(), std::move(text), warning}); }
+void LiveSession::log(std::string text, bool warning) {
+  log_.push_back({nextSampleTime(), std::move(text), warning});
+}
 
 ActionResult LiveSession::refuse(std::string message) {
   log(message, true);
@@ -235,6 +252,7 @@ ActionResult LiveSession::done(std::string message) {
 }
 
 ActionResult LiveSession::endFault(std::size_t index) {
+  if (finished()) return refuse("the run has reached its duration: restart it to act on it");
   if (index >= scheduler_->schedule().size()) return refuse("no fault " + std::to_string(index));
   const faults::ScheduledFault& f = scheduler_->schedule()[index];
   if (!inForce(index) && (f.cancelled() || (f.endSample >= 0 && f.endSample <= nextSample())))
@@ -245,6 +263,7 @@ ActionResult LiveSession::endFault(std::size_t index) {
 }
 
 ActionResult LiveSession::apply(const LiveAction& action) {
+  if (finished()) return refuse("the run has reached its duration: restart it to act on it");
   const std::string when = " at " + seconds(nextSampleTime());
   // Reference holds.
   if (action.kind == ActionKind::kHoldReference || action.kind == ActionKind::kReleaseReference) {
@@ -287,7 +306,8 @@ ActionResult LiveSession::apply(const LiveAction& action) {
       for (std::size_t f = 0; f < scheduler_->schedule().size(); ++f) {
         const faults::ScheduledFault& s = scheduler_->schedule()[f];
         if (inForce(f) && s.active && s.def.kind == FaultKind::kPartition)
-          return refuse("link " + name + " is cut by partition " + s.def.id + ": end it in the Faults list");
+          return refuse("link " + name + " is cut by partition " + s.def.id +
+                        ": end it in the Faults list");
       }
       return refuse("no dropout holds link " + name + " down");
     }
@@ -320,14 +340,16 @@ ActionResult LiveSession::apply(const LiveAction& action) {
       if (ended.empty()) return refuse(robot + " is not lost");
       std::string list;
       for (const auto& id : ended) list += (list.empty() ? "" : ", ") + id;
-      return done("restored " + robot + when + " (ended " + list + (others ? ", which held other robots too)" : ")"));
+      return done("restored " + robot + when + " (ended " + list +
+                  (others ? ", which held other robots too)" : ")"));
     }
     case ActionKind::kMakeLeader:
     case ActionKind::kMakeIntelligent:
     case ActionKind::kMakeSimple: {
-      const engine::Role wanted = action.kind == ActionKind::kMakeLeader       ? engine::Role::kLeader
-                                  : action.kind == ActionKind::kMakeSimple     ? engine::Role::kSimple
-                                                                               : engine::Role::kIntelligent;
+      const engine::Role wanted = action.kind == ActionKind::kMakeLeader ? engine::Role::kLeader
+                                  : action.kind == ActionKind::kMakeSimple
+                                      ? engine::Role::kSimple
+                                      : engine::Role::kIntelligent;
       const engine::Role now = intendedRole(r);
       if (now == wanted) return refuse(robot + " is a " + roleName(wanted) + " already");
       // leader_remove demotes leaders only, and faults compose in schedule order with
@@ -338,7 +360,8 @@ ActionResult LiveSession::apply(const LiveAction& action) {
       const bool pair = wanted != engine::Role::kLeader && now != engine::Role::kLeader;
       if (wanted == engine::Role::kLeader || pair) {
         for (const LiveFault& f : liveFaults_) {
-          const bool roleFault = f.action.kind == ActionKind::kMakeLeader || f.action.kind == ActionKind::kMakeIntelligent ||
+          const bool roleFault = f.action.kind == ActionKind::kMakeLeader ||
+                                 f.action.kind == ActionKind::kMakeIntelligent ||
                                  f.action.kind == ActionKind::kMakeSimple;
           if (roleFault && f.action.robotId == action.robotId && inForce(f.index)) endAt(f.index);
         }

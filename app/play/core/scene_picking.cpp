@@ -17,7 +17,8 @@ double distanceToSegment(const engine::Vec2& p, const engine::Vec2& a, const eng
 
 // The drawn shape of a link: a straight control link, or an estimation link bowed to
 // the right of its direction by 0.16 of its length at the middle (a quadratic Bezier).
-double distanceToLink(const engine::Vec2& p, const engine::Vec2& a, const engine::Vec2& b, bool bowed) {
+double distanceToLink(const engine::Vec2& p, const engine::Vec2& a, const engine::Vec2& b,
+                      bool bowed) {
   if (!bowed) return distanceToSegment(p, a, b);
   const engine::Vec2 d = b - a;
   const engine::Vec2 right(d.y(), -d.x());
@@ -40,7 +41,8 @@ engine::Vec2 chassisCentre(const engine::SnapshotRobot& r) {
   return r.pose.head<2>() - r.axleOffset * engine::Vec2(std::cos(r.pose.z()), std::sin(r.pose.z()));
 }
 
-Pick pickAt(const engine::WorldSnapshot& snapshot, const engine::Vec2& point, const PickOptions& options) {
+Pick pickAt(const engine::WorldSnapshot& snapshot, const engine::Vec2& point,
+            const PickOptions& options) {
   Pick out;
   if (options.referenceRadius > 0.0 &&
       (point - snapshot.reference.xi.head<2>()).norm() <= options.referenceRadius) {
@@ -56,8 +58,8 @@ Pick pickAt(const engine::WorldSnapshot& snapshot, const engine::Vec2& point, co
     const double cs = std::cos(r.pose.z()), sn = std::sin(r.pose.z());
     const engine::Vec2 d = point - c;
     const double along = cs * d.x() + sn * d.y(), across = -sn * d.x() + cs * d.y();
-    if (std::abs(along) <= 0.5 * r.length + options.tolerance && std::abs(across) <= 0.5 * r.width + options.tolerance &&
-        d.norm() < bestRobot) {
+    if (std::abs(along) <= 0.5 * r.length + options.tolerance &&
+        std::abs(across) <= 0.5 * r.width + options.tolerance && d.norm() < bestRobot) {
       bestRobot = d.norm();
       out.kind = Pick::Kind::kRobot;
       out.robot = static_cast<int>(i);

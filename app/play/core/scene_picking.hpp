@@ -17,12 +17,13 @@ struct Pick {
 };
 
 struct PickOptions {
-  double tolerance = 0.05;          ///< m around the point (a few pixels at the current zoom)
-  double referenceRadius = 0.0;     ///< m around the reference origin; 0: the reference is not picked
-  bool links = true;                ///< whether links are drawn, hence pickable
+  double tolerance = 0.05;       ///< m around the point (a few pixels at the current zoom)
+  double referenceRadius = 0.0;  ///< m around the reference origin; 0: the reference is not picked
+  bool links = true;             ///< whether links are drawn, hence pickable
 };
 
-Pick pickAt(const engine::WorldSnapshot& snapshot, const engine::Vec2& point, const PickOptions& options);
+Pick pickAt(const engine::WorldSnapshot& snapshot, const engine::Vec2& point,
+            const PickOptions& options);
 
 /// The centre of a robot's chassis (its pose is the axle centre).
 engine::Vec2 chassisCentre(const engine::SnapshotRobot& robot);

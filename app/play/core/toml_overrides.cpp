@@ -19,7 +19,8 @@ std::string_view trim(std::string_view text) {
 std::optional<std::size_t> parseIndex(std::string_view segment) {
   std::size_t index = 0;
   const auto result = std::from_chars(segment.data(), segment.data() + segment.size(), index);
-  if (result.ec != std::errc() || result.ptr != segment.data() + segment.size()) return std::nullopt;
+  if (result.ec != std::errc() || result.ptr != segment.data() + segment.size())
+    return std::nullopt;
   return index;
 }
 
@@ -53,7 +54,8 @@ toml::table parseValue(std::string_view text) {
 
 bool applyOne(toml::table& root, const std::string& text, std::string& error) {
   const std::size_t eq = text.find('=');
-  const std::string_view key = eq == std::string::npos ? std::string_view() : trim(std::string_view(text).substr(0, eq));
+  const std::string_view key =
+      eq == std::string::npos ? std::string_view() : trim(std::string_view(text).substr(0, eq));
   if (key.empty()) {
     error = "expected key.path=value, got \"" + text + "\"";
     return false;
@@ -73,7 +75,8 @@ bool applyOne(toml::table& root, const std::string& text, std::string& error) {
     const bool last = i + 1 == segments.size();
     if (toml::table* table = current->as_table()) {
       if (last) {
-        std::move(value).visit([&](auto&& v) { table->insert_or_assign(segment, std::forward<decltype(v)>(v)); });
+        std::move(value).visit(
+            [&](auto&& v) { table->insert_or_assign(segment, std::forward<decltype(v)>(v)); });
         return true;
       }
       toml::node* child = table->get(segment);
@@ -90,7 +93,8 @@ bool applyOne(toml::table& root, const std::string& text, std::string& error) {
           if (*index == array->size()) {
             array->push_back(std::forward<decltype(v)>(v));
           } else {
-            array->replace(array->cbegin() + static_cast<std::ptrdiff_t>(*index), std::forward<decltype(v)>(v));
+            array->replace(array->cbegin() + static_cast<std::ptrdiff_t>(*index),
+                           std::forward<decltype(v)>(v));
           }
         });
         return true;

@@ -7,26 +7,26 @@
 
 namespace formsim::play {
 
-#define FORMSIM_PLAY_GL(X)                                        \
-  X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                    \
-  X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)              \
-  X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                    \
-  X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer)    \
-  X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)      \
-  X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)                  \
-  X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)            \
-  X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)                  \
-  X(PFNGLRENDERBUFFERSTORAGEPROC, RenderbufferStorage)            \
-  X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                    \
-  X(PFNGLREADPIXELSPROC, ReadPixels)                              \
-  X(PFNGLREADBUFFERPROC, ReadBuffer)                              \
-  X(PFNGLPIXELSTOREIPROC, PixelStorei)                            \
-  X(PFNGLFINISHPROC, Finish)                                      \
-  X(PFNGLVIEWPORTPROC, Viewport)                                  \
-  X(PFNGLCLEARCOLORPROC, ClearColor)                              \
-  X(PFNGLCLEARPROC, Clear)                                        \
-  X(PFNGLDISABLEPROC, Disable)                                    \
-  X(PFNGLENABLEPROC, Enable)                                      \
+#define FORMSIM_PLAY_GL(X)                                     \
+  X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                 \
+  X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)           \
+  X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                 \
+  X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer) \
+  X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)   \
+  X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)               \
+  X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)         \
+  X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)               \
+  X(PFNGLRENDERBUFFERSTORAGEPROC, RenderbufferStorage)         \
+  X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                 \
+  X(PFNGLREADPIXELSPROC, ReadPixels)                           \
+  X(PFNGLREADBUFFERPROC, ReadBuffer)                           \
+  X(PFNGLPIXELSTOREIPROC, PixelStorei)                         \
+  X(PFNGLFINISHPROC, Finish)                                   \
+  X(PFNGLVIEWPORTPROC, Viewport)                               \
+  X(PFNGLCLEARCOLORPROC, ClearColor)                           \
+  X(PFNGLCLEARPROC, Clear)                                     \
+  X(PFNGLDISABLEPROC, Disable)                                 \
+  X(PFNGLENABLEPROC, Enable)                                   \
   X(PFNGLSCISSORPROC, Scissor)
 
 struct SceneSurface::Gl {
@@ -41,8 +41,8 @@ SceneSurface::~SceneSurface() { delete gl_; }
 bool SceneSurface::init(render::GlProcLoader loader, std::string& error) {
   auto* gl = new Gl;
   std::string missing;
-#define FORMSIM_PLAY_GL_LOAD(type, name)                           \
-  gl->name = reinterpret_cast<type>(loader("gl" #name));           \
+#define FORMSIM_PLAY_GL_LOAD(type, name)                 \
+  gl->name = reinterpret_cast<type>(loader("gl" #name)); \
   if (gl->name == nullptr) missing += std::string(" gl") + #name;
   FORMSIM_PLAY_GL(FORMSIM_PLAY_GL_LOAD)
 #undef FORMSIM_PLAY_GL_LOAD
@@ -67,7 +67,8 @@ bool SceneSurface::resize(int width, int height, std::string& error) {
   const GLenum status = gl_->CheckFramebufferStatus(GL_FRAMEBUFFER);
   gl_->BindFramebuffer(GL_FRAMEBUFFER, 0);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
-    error = "the scene framebuffer is incomplete at " + std::to_string(width) + "x" + std::to_string(height);
+    error = "the scene framebuffer is incomplete at " + std::to_string(width) + "x" +
+            std::to_string(height);
     return false;
   }
   width_ = width;
@@ -80,7 +81,8 @@ void SceneSurface::bind() { gl_->BindFramebuffer(GL_FRAMEBUFFER, framebuffer_); 
 void SceneSurface::blitToWindow(int x, int y) {
   gl_->BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
   gl_->BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  gl_->BlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl_->BlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT,
+                       GL_NEAREST);
   gl_->BindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

@@ -6,7 +6,8 @@ LiveRecorder::LiveRecorder() = default;
 
 LiveRecorder::~LiveRecorder() { abort(); }
 
-bool LiveRecorder::start(const LiveRecordingSettings& settings, render::GlProcLoader loader, std::string& error) {
+bool LiveRecorder::start(const LiveRecordingSettings& settings, render::GlProcLoader loader,
+                         std::string& error) {
   abort();
   settings_ = settings;
   settings_.width += settings_.width % 2;  // yuv420p halves both sides
@@ -66,7 +67,7 @@ bool LiveRecorder::draw(const render::CameraSettings& camera, const render::Draw
   surface_.bind();
   drawer_.draw(snapshot_, settings_.width, settings_.height, &history);
   held_ = frameWriter_.isOpen() ? frameWriter_.takeBuffer(settings_.width, settings_.height)
-                                  : std::make_shared<render::Image>();
+                                : std::make_shared<render::Image>();
   surface_.read(*held_);
   clock_.hold();
   return true;
@@ -110,7 +111,8 @@ void LiveRecorder::release() {
 std::string LiveRecorder::describe() const {
   std::string out;
   if (!settings_.framesDir.empty()) out += settings_.framesDir.string() + "/";
-  if (!settings_.videoFile.empty()) out += (out.empty() ? "" : " and ") + settings_.videoFile.string();
+  if (!settings_.videoFile.empty())
+    out += (out.empty() ? "" : " and ") + settings_.videoFile.string();
   return out;
 }
 

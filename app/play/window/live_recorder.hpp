@@ -36,14 +36,15 @@ class LiveRecorder {
   ~LiveRecorder();  ///< an unfinished recording is aborted
 
   /// Starts writing; the window's context must be current.
-  bool start(const LiveRecordingSettings& settings, render::GlProcLoader loader, std::string& error);
+  bool start(const LiveRecordingSettings& settings, render::GlProcLoader loader,
+             std::string& error);
   bool active() const { return active_; }
   /// Call after every sample, in time order, with the snapshot of that sample (only
   /// read when the sample becomes a frame: `fill` is called then), the window's camera
   /// and overlays. False once writing failed; error() says why.
   template <class Fill>
-  bool addSample(double t, Fill&& fill, const render::CameraSettings& camera, const render::DrawOptions& options,
-                 const render::SceneHistory& history) {
+  bool addSample(double t, Fill&& fill, const render::CameraSettings& camera,
+                 const render::DrawOptions& options, const render::SceneHistory& history) {
     if (!active_) return true;
     if (!emit(clock_.advance(t))) return false;
     if (!clock_.wants(t)) return true;
@@ -64,7 +65,8 @@ class LiveRecorder {
 
  private:
   bool emit(int copies);
-  bool draw(const render::CameraSettings& camera, const render::DrawOptions& options, const render::SceneHistory& history);
+  bool draw(const render::CameraSettings& camera, const render::DrawOptions& options,
+            const render::SceneHistory& history);
 
   LiveRecordingSettings settings_;
   bool active_ = false;

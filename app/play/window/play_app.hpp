@@ -23,12 +23,18 @@ struct ImFont;
 
 namespace formsim::play {
 
+/// The window's GL function resolver (glfwGetProcAddress), as a render::GlProcLoader.
+void* windowGlProc(const char* name);
+
+/// Lines of the log kept for the panel.
+inline constexpr std::size_t kLogLines = 400;
+
 /// The speeds the +/- keys step through.
 inline constexpr double kSpeeds[] = {0.1, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0};
 
 /// One shortcut, for the keyboard handler and the help panel alike.
 struct Shortcut {
-  const char* keys;     ///< as shown
+  const char* keys;  ///< as shown
   const char* what;
 };
 const std::vector<Shortcut>& shortcuts();
@@ -64,6 +70,20 @@ class PlayApp {
 
  private:
   friend class PlayPanels;
+
+  /// The pointer in window coordinates (ImGui's, y down), and its buttons: left,
+  /// right, middle.
+  struct Pointer {
+    float x = -1.0f, y = -1.0f;
+    float dx = 0.0f, dy = 0.0f;
+    bool down[3] = {false, false, false};
+    bool clicked[3] = {false, false, false};
+    float wheel = 0.0f;
+    bool ctrl = false;
+    bool overUi = false;  // over a panel: the team view does not get it
+  };
+  Pointer pointer();
+  void scriptPointerEvent(const ScriptEvent& event);
 
   bool init(std::string& error);
   void shutdown();
@@ -108,8 +128,8 @@ class PlayApp {
   bool sceneDirty_ = true;
   bool sceneDrawnThisFrame_ = false;
   int drawnWidth_ = 0, drawnHeight_ = 0;  // px, the team view's size when last drawn
-  bool copyValid_ = false;         // the off-screen copy holds the current team view
-  unsigned recentRedraws_ = 0;     // a bit per frame, the last 8: the view changed
+  bool copyValid_ = false;                // the off-screen copy holds the current team view
+  unsigned recentRedraws_ = 0;            // a bit per frame, the last 8: the view changed
   ImFont* fontRegular_ = nullptr;
   ImFont* fontBold_ = nullptr;
   ImFont* fontSmall_ = nullptr;
@@ -118,8 +138,8 @@ class PlayApp {
   // Layout, framebuffer pixels; the team view is the rectangle left of the panel and
   // below the toolbar.
   int fbWidth_ = 0, fbHeight_ = 0;
-  float fbScale_ = 1.0f;   // framebuffer px per window coordinate
-  float ui_ = 1.0f;        // size of the panels' text
+  float fbScale_ = 1.0f;  // framebuffer px per window coordinate
+  float ui_ = 1.0f;       // size of the panels' text
   float toolbarHeight_ = 0.0f, panelWidth_ = 0.0f;
   int sceneWidth_ = 0, sceneHeight_ = 0;
   int sceneTop_ = 0;
@@ -145,7 +165,8 @@ class PlayApp {
   int hoveredRobot_ = -1;
   bool draggingReference_ = false;
   engine::Vec2 dragPoint_{0.0, 0.0};
-  bool dragPending_ = false;  // the drag point moved since the last hold
+  engine::Vec2 dragOffset_{0.0, 0.0};  // m, from the pointer to the reference it grabbed
+  bool dragPending_ = false;           // the drag point moved since the last hold
   double dragTheta_ = 0.0;
   bool panning_ = false;
 
@@ -158,6 +179,7 @@ class PlayApp {
   std::string status_;
   bool statusWarning_ = false;
   std::chrono::steady_clock::time_point statusSince_;
+  std::optional<Pointer> scriptPointer_;  // set once a script moves the pointer
   bool mouseMoved_ = false;  // no hover until the pointer has moved (Xvfb's sits mid-screen)
   std::string linkFilter_;
 

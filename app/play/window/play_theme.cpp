@@ -15,7 +15,9 @@ namespace formsim::play {
 
 namespace {
 
-ImVec4 colour(render::Color c, float alpha = -1.0f) { return {c.r, c.g, c.b, alpha < 0 ? c.a : alpha}; }
+ImVec4 colour(render::Color c, float alpha = -1.0f) {
+  return {c.r, c.g, c.b, alpha < 0 ? c.a : alpha};
+}
 
 std::filesystem::path findFont(const char* name) {
   std::vector<std::filesystem::path> dirs = render::defaultFontDirs();
@@ -108,10 +110,12 @@ bool applyTheme(float scale, ImFont*& regular, ImFont*& bold, ImFont*& small) {
     regular = bold = small = io.Fonts->AddFontDefault();
     return false;
   }
-  static const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0391, 0x03C9, 0x2013, 0x2022, 0x2190, 0x21FF,
-                                    0x2212, 0x2212, 0x25A0, 0x25FF, 0};
+  static const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0391, 0x03C9, 0x2013, 0x2022, 0x2190,
+                                    0x21FF, 0x2212, 0x2212, 0x25A0, 0x25FF, 0};
   regular = io.Fonts->AddFontFromFileTTF(regularFile.c_str(), 15.0f * scale, nullptr, kRanges);
-  bold = boldFile.empty() ? regular : io.Fonts->AddFontFromFileTTF(boldFile.c_str(), 15.0f * scale, nullptr, kRanges);
+  bold = boldFile.empty()
+             ? regular
+             : io.Fonts->AddFontFromFileTTF(boldFile.c_str(), 15.0f * scale, nullptr, kRanges);
   small = io.Fonts->AddFontFromFileTTF(regularFile.c_str(), 13.0f * scale, nullptr, kRanges);
   return regular != nullptr;
 }

@@ -4,23 +4,21 @@
 // the work per frame capped so that the window stays responsive.
 #include "window/play_app.hpp"
 
-#include "core/live_run_saver.hpp"
-
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
-#include <formsim/render/image.hpp>
 #include <formsim/render/palette.hpp>
-#include <formsim/render/video_writer.hpp>
 
 #include <malloc.h>
 #include <time.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <thread>
@@ -31,7 +29,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 // This process's CPU time, all threads (llvmpipe's rasterizer threads included), s.
 double processCpuSeconds() {
@@ -40,15 +40,21 @@ double processCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-void* glfwLoader(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
+// Ctrl+C in the terminal closes the window as its close button does: the --save and
+// --screenshot files are still written.
+std::atomic<bool> gStopRequested{false};
+extern "C" void formsimPlayRequestStop(int) { gStopRequested.store(true); }
 
-void printGlfwError(int code, const char* text) { std::cerr << "formsim play: GLFW error " << code << ": " << text << "\n"; }
+void printGlfwError(int code, const char* text) {
+  std::cerr << "formsim play: GLFW error " << code << ": " << text << "\n";
+}
 
-constexpr double kFrameBudget = 0.012;   // s of simulation work per frame at most
+constexpr double kFrameBudget = 0.012;       // s of simulation work per frame at most
 constexpr double kFramePeriod = 1.0 / 60.0;  // s, the frame limiter outside benchmarks
-constexpr std::size_t kLogLines = 400;
 
 }  // namespace
+
+void* windowGlProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 
 const std::vector<Shortcut>& shortcuts() {
   static const std::vector<Shortcut> kShortcuts = {
@@ -64,8 +70,8 @@ const std::vector<Shortcut>& shortcuts() {
       {"K", "kill the selected robot (robot_loss, halt)"},
       {"U", "restore the selected robot"},
       {"L", "make it a leader (leader_add)"},
-      {"I", "make it an intelligent follower (leader_remove)"},
-      {"O", "make it a simple follower (leader_remove)"},
+      {"I", "make it an intelligent follower (leader_add / leader_remove)"},
+      {"O", "make it a simple follower (leader_add / leader_remove)"},
       {"D", "drop / restore the selected link (link_dropout)"},
       {"G", "give the reference back to its trajectory"},
       {"V", "start / stop recording"},
@@ -80,7 +86,10 @@ const std::vector<Shortcut>& shortcuts() {
 }
 
 PlayApp::PlayApp(const scenarios::ScenarioDef& scenario, const PlayOptions& options)
-    : scenario_(scenario), options_(options), session_(scenario), history_(scenario.render.trailSeconds) {
+    : scenario_(scenario),
+      options_(options),
+      session_(scenario),
+      history_(scenario.render.trailSeconds) {
   paused_ = options.paused;
   speed_ = std::clamp(options.speed, 0.1, 32.0);
   const scenarios::RenderDef& look = scenario.render;
@@ -118,8 +127,8 @@ bool PlayApp::init(std::string& error) {
   const std::string title = "formsim play \xe2\x80\x94 " + scenario_.name;
   window_ = glfwCreateWindow(options_.width, options_.height, title.c_str(), nullptr, nullptr);
   if (!window_) {
-    error = "cannot create a " + std::to_string(options_.width) + "x" + std::to_string(options_.height) +
-            " window with OpenGL 3.3 core";
+    error = "cannot create a " + std::to_string(options_.width) + "x" +
+            std::to_string(options_.height) + " window with OpenGL 3.3 core";
     return false;
   }
   glfwMakeContextCurrent(window_);
@@ -132,13 +141,14 @@ bool PlayApp::init(std::string& error) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   applyTheme(ui_, fontRegular_, fontBold_, fontSmall_);
-  if (!ImGui_ImplGlfw_InitForOpenGL(window_, true) || !ImGui_ImplOpenGL3_Init("#version 330 core")) {
+  if (!ImGui_ImplGlfw_InitForOpenGL(window_, true) ||
+      !ImGui_ImplOpenGL3_Init("#version 330 core")) {
     error = "cannot start Dear ImGui's GLFW/OpenGL 3 backends";
     return false;
   }
   imguiReady_ = true;
-  if (!drawer_.init(glfwLoader, error)) return false;
-  if (!surface_.init(glfwLoader, error)) return false;
+  if (!drawer_.init(windowGlProc, error)) return false;
+  if (!surface_.init(windowGlProc, error)) return false;
   return true;
 }
 
@@ -176,11 +186,15 @@ int PlayApp::run() {
   // Sample 0 first, after the events due at t = 0, so that the first frame shows the team.
   runScript(true);
   advanceOne();
+  std::signal(SIGINT, formsimPlayRequestStop);
+  std::signal(SIGTERM, formsimPlayRequestStop);
   started_ = Clock::now();
   Clock::time_point last = started_;
   while (!quit_ && !glfwWindowShouldClose(window_)) {
+    if (gStopRequested.load()) glfwSetWindowShouldClose(window_, GLFW_TRUE);
     const Clock::time_point start = Clock::now();
-    const double wallDt = std::clamp(std::chrono::duration<double>(start - last).count(), 0.0, 0.25);
+    const double wallDt =
+        std::clamp(std::chrono::duration<double>(start - last).count(), 0.0, 0.25);
     last = start;
     frame(wallDt);
     ++frame_;
@@ -214,7 +228,8 @@ double median(std::vector<double> values) {
 void PlayApp::printStats() const {
   const std::size_t skip = std::min<std::size_t>(10, frameSeconds_.size() / 5);
   if (frameSeconds_.size() <= skip) return;
-  std::vector<double> frames(frameSeconds_.begin() + static_cast<std::ptrdiff_t>(skip), frameSeconds_.end());
+  std::vector<double> frames(frameSeconds_.begin() + static_cast<std::ptrdiff_t>(skip),
+                             frameSeconds_.end());
   std::vector<double> simulate, scene, redraw, panels, swap;
   for (std::size_t i = skip; i < phases_.size(); ++i) {
     simulate.push_back(phases_[i].simulate);
@@ -225,21 +240,28 @@ void PlayApp::printStats() const {
   }
   std::vector<double> sorted = frames;
   std::sort(sorted.begin(), sorted.end());
-  const double mid = median(frames), p90 = sorted[std::min(sorted.size() - 1, sorted.size() * 9 / 10)];
-  std::printf("play: %zu frames of %s (%zu robots) at %dx%d: median %.1f fps (%.2f ms a frame, 90th percentile "
-              "%.2f ms)%s; simulated %.2f s in %.1f s\n",
-              frames.size(), scenario_.name.c_str(), scenario_.sim.robots.size(), fbWidth_, fbHeight_, 1.0 / mid,
-              1000.0 * mid, 1000.0 * p90, options_.benchmarkFrames > 0 ? ", unthrottled" : " of work, throttled to 60 fps",
-              session_.simulation().time(), secondsSince(started_));
-  std::printf("play: median ms: simulation %.2f, team view %.2f (redrawn in %zu of %zu frames, %.2f ms a redraw), "
-              "panels %.2f, swap %.2f\n",
-              1000.0 * median(simulate), 1000.0 * median(scene), redraw.size(), frames.size(), 1000.0 * median(redraw),
-              1000.0 * median(panels), 1000.0 * median(swap));
+  const double mid = median(frames),
+               p90 = sorted[std::min(sorted.size() - 1, sorted.size() * 9 / 10)];
+  std::printf(
+      "play: %zu frames of %s (%zu robots) at %dx%d: median %.1f fps (%.2f ms a frame, 90th "
+      "percentile "
+      "%.2f ms)%s; simulated %.2f s in %.1f s\n",
+      frames.size(), scenario_.name.c_str(), scenario_.sim.robots.size(), fbWidth_, fbHeight_,
+      1.0 / mid, 1000.0 * mid, 1000.0 * p90,
+      options_.benchmarkFrames > 0 ? ", unthrottled" : " of work, throttled to 60 fps",
+      session_.simulation().time(), secondsSince(started_));
+  std::printf(
+      "play: median ms: simulation %.2f, team view %.2f (redrawn in %zu of %zu frames, %.2f ms a "
+      "redraw), "
+      "panels %.2f, swap %.2f\n",
+      1000.0 * median(simulate), 1000.0 * median(scene), redraw.size(), frames.size(),
+      1000.0 * median(redraw), 1000.0 * median(panels), 1000.0 * median(swap));
   // CPU time is steadier than wall time on a shared machine: N cores / CPU per frame
   // bounds the frame rate on N idle cores (the X server's own copy not counted).
-  const double cpuPerFrame = (processCpuSeconds() - phases_[skip].cpu) / static_cast<double>(phases_.size() - skip);
-  std::printf("play: CPU %.2f ms a frame (all threads): at most %.0f fps on 2 idle cores\n", 1000.0 * cpuPerFrame,
-              2.0 / cpuPerFrame);
+  const double cpuPerFrame =
+      (processCpuSeconds() - phases_[skip].cpu) / static_cast<double>(phases_.size() - skip);
+  std::printf("play: CPU %.2f ms a frame (all threads): at most %.0f fps on 2 idle cores\n",
+              1000.0 * cpuPerFrame, 2.0 / cpuPerFrame);
   std::fflush(stdout);
 }
 
@@ -298,206 +320,6 @@ void PlayApp::layout() {
   sceneTop_ = static_cast<int>(std::lround(toolbarHeight_ * fbScale_));
   sceneWidth_ = std::max(16, fbWidth_ - static_cast<int>(std::lround(panelWidth_ * fbScale_)));
   sceneHeight_ = std::max(16, fbHeight_ - sceneTop_);
-}
-
-void PlayApp::handleKeyboard() {
-  const ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput) return;
-  auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
-  auto repeat = [](int key) { return ImGui::IsKeyPressed(key, true); };
-  if (io.KeyCtrl) {
-    if (pressed(GLFW_KEY_S)) pressKey("ctrl+s");
-    if (pressed(GLFW_KEY_Q)) pressKey("ctrl+q");
-    return;
-  }
-  if (pressed(GLFW_KEY_SPACE)) pressKey("space");
-  if (repeat(GLFW_KEY_S) || repeat(GLFW_KEY_PERIOD)) pressKey("s");
-  if (pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD)) pressKey("plus");
-  if (pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT)) pressKey("minus");
-  if (pressed(GLFW_KEY_R)) pressKey("r");
-  if (pressed(GLFW_KEY_F)) pressKey("f");
-  if (pressed(GLFW_KEY_0) || pressed(GLFW_KEY_KP_0) || pressed(GLFW_KEY_HOME)) pressKey("0");
-  if (pressed(GLFW_KEY_H) || pressed(GLFW_KEY_F1)) pressKey("h");
-  if (pressed(GLFW_KEY_TAB)) pressKey("tab");
-  if (pressed(GLFW_KEY_ESCAPE)) pressKey("escape");
-  if (pressed(GLFW_KEY_K)) pressKey("k");
-  if (pressed(GLFW_KEY_U)) pressKey("u");
-  if (pressed(GLFW_KEY_L)) pressKey("l");
-  if (pressed(GLFW_KEY_I)) pressKey("i");
-  if (pressed(GLFW_KEY_O)) pressKey("o");
-  if (pressed(GLFW_KEY_D)) pressKey("d");
-  if (pressed(GLFW_KEY_G)) pressKey("g");
-  if (pressed(GLFW_KEY_V)) pressKey("v");
-}
-
-void PlayApp::pressKey(const std::string& name) {
-  if (name == "space") togglePause();
-  else if (name == "s") stepOnce();
-  else if (name == "plus") changeSpeed(+1);
-  else if (name == "minus") changeSpeed(-1);
-  else if (name == "r") restart();
-  else if (name == "f") setFollow(!follow_);
-  else if (name == "0") resetView();
-  else if (name == "h") showHelp_ = !showHelp_;
-  else if (name == "tab") selectNextRobot();
-  else if (name == "escape") clearSelection();
-  else if (name == "k") actOnSelection(ActionKind::kKill);
-  else if (name == "u") actOnSelection(ActionKind::kRestore);
-  else if (name == "l") actOnSelection(ActionKind::kMakeLeader);
-  else if (name == "i") actOnSelection(ActionKind::kMakeIntelligent);
-  else if (name == "o") actOnSelection(ActionKind::kMakeSimple);
-  else if (name == "d") toggleSelectedLink();
-  else if (name == "g") apply({ActionKind::kReleaseReference});
-  else if (name == "v") toggleRecording();
-  else if (name == "ctrl+s") saveScenario(options_.saveFile.empty() ? defaultSavePath() : options_.saveFile);
-  else if (name == "ctrl+q") quit();
-}
-
-double PlayApp::pickTolerance(double pixels) {
-  const double ppm = drawer_.camera().pixelsPerMetre();
-  return ppm > 0 ? pixels * fbScale_ / ppm : 0.05;
-}
-
-engine::Vec2 PlayApp::sceneToWorld(float x, float y) { return drawer_.camera().toWorld({x, y}); }
-
-void PlayApp::handleMouse() {
-  const ImGuiIO& io = ImGui::GetIO();
-  const float fx = io.MousePos.x * fbScale_, fy = io.MousePos.y * fbScale_ - static_cast<float>(sceneTop_);
-  const bool inScene = io.MousePos.x >= 0 && fx < static_cast<float>(sceneWidth_) && fy >= 0 &&
-                       fy < static_cast<float>(sceneHeight_) && !io.WantCaptureMouse;
-  const engine::Vec2 world = sceneToWorld(fx, fy);
-  hoveredRobot_ = -1;
-  if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) mouseMoved_ = true;
-  if (inScene && mouseMoved_ && !draggingReference_ && !panning_) {
-    const Pick hover = pickAt(snapshot_, world, {pickTolerance(3.0), 0.0, false});
-    if (hover.kind == Pick::Kind::kRobot) hoveredRobot_ = hover.robot;
-  }
-
-  // Dragging the reference: a hold per sample while the pointer moves.
-  if (draggingReference_) {
-    if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
-      dragPoint_ = world;
-      dragPending_ = true;
-      if (paused_) dragReferenceTo(dragPoint_);
-    }
-    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-      draggingReference_ = false;
-      if (dragPending_) dragReferenceTo(dragPoint_);
-      status("reference held at (" + std::to_string(dragPoint_.x()).substr(0, 5) + ", " +
-             std::to_string(dragPoint_.y()).substr(0, 5) + ") m; G gives it back to the trajectory");
-    }
-    return;
-  }
-  // Panning with the right or middle button.
-  if (panning_) {
-    if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
-      const double ppm = drawer_.camera().pixelsPerMetre();
-      camera_.centre.x() -= io.MouseDelta.x * fbScale_ / ppm;
-      camera_.centre.y() += io.MouseDelta.y * fbScale_ / ppm;
-      cameraDirty_ = true;
-    }
-    if (!ImGui::IsMouseDown(ImGuiMouseButton_Right) && !ImGui::IsMouseDown(ImGuiMouseButton_Middle)) panning_ = false;
-    return;
-  }
-  if (!inScene) return;
-  if (ImGui::IsMouseClicked(ImGuiMouseButton_Right) || ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
-    setFollow(false);
-    panning_ = true;
-    return;
-  }
-  if (io.MouseWheel != 0.0f) {
-    setFollow(false);
-    // Zoom about the world point under the cursor.
-    const render::Camera& cam = drawer_.camera();
-    const double z = std::pow(1.15, static_cast<double>(io.MouseWheel));
-    const double ppm = cam.pixelsPerMetre() * z;
-    const Eigen::Vector2f origin = cam.toPixel(cam.centre());
-    camera_.width /= z;
-    camera_.centre.x() = world.x() - (fx - origin.x()) / ppm;
-    camera_.centre.y() = world.y() + (fy - origin.y()) / ppm;
-    cameraDirty_ = true;
-  }
-  if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-    const double handle = draw_.referenceFrame || io.KeyCtrl ? pickTolerance(12.0) : 0.0;
-    const Pick pick = pickAt(snapshot_, world, {pickTolerance(6.0), handle, draw_.edges});
-    if (pick.kind == Pick::Kind::kReference || io.KeyCtrl) {
-      draggingReference_ = true;
-      dragPending_ = io.KeyCtrl;
-      dragPoint_ = io.KeyCtrl ? world : engine::Vec2(snapshot_.reference.xi.head<2>());
-      dragTheta_ = snapshot_.reference.xi.z();
-      if (dragPending_ && paused_) dragReferenceTo(dragPoint_);
-      return;
-    }
-    clickAtWorld(world);
-  }
-}
-
-void PlayApp::clickAtWorld(const engine::Vec2& point) {
-  const Pick pick = pickAt(snapshot_, point, {pickTolerance(6.0), 0.0, draw_.edges});
-  if (pick.kind == Pick::Kind::kRobot) {
-    selectRobot(pick.robot);
-  } else if (pick.kind == Pick::Kind::kLink) {
-    selectLink(pick.link);
-  } else {
-    clearSelection();
-  }
-}
-
-void PlayApp::dragReferenceTo(const engine::Vec2& point) {
-  LiveAction hold{ActionKind::kHoldReference};
-  hold.position = point;
-  hold.theta = dragTheta_;
-  session_.apply(hold);
-  dragPending_ = false;
-}
-
-// --- the script -------------------------------------------------------------------
-
-bool PlayApp::eventDue(const ScriptEvent& event) const {
-  if (event.atFrame) return frame_ >= (event.relativeFrame ? lastEventFrame_ : 0) + event.frame;
-  return session_.finished() ||
-         session_.nextSampleTime() + engine::ReferenceTrajectory::kHoldTimeTolerance >= event.t;
-}
-
-void PlayApp::runScript(bool /*sampleBoundary*/) {
-  while (nextEvent_ < script_.size() && eventDue(script_[nextEvent_]) && !quit_) {
-    const ScriptEvent event = script_[nextEvent_++];
-    lastEventFrame_ = frame_;
-    runEvent(event);
-    if (event.command == ScriptCommand::kKey && event.key == "space" && paused_) break;  // the rest waits
-  }
-}
-
-void PlayApp::runEvent(const ScriptEvent& e) {
-  switch (e.command) {
-    case ScriptCommand::kKey: pressKey(e.key); break;
-    case ScriptCommand::kClick: clickAtWorld({e.x, e.y}); break;
-    case ScriptCommand::kClickPx: {
-      // Window pixels from the top left, as a person would click.
-      const float fx = static_cast<float>(e.x) * fbScale_, fy = static_cast<float>(e.y) * fbScale_ - static_cast<float>(sceneTop_);
-      if (fx >= 0 && fx < static_cast<float>(sceneWidth_) && fy >= 0 && fy < static_cast<float>(sceneHeight_)) {
-        clickAtWorld(sceneToWorld(fx, fy));
-      } else {
-        status("script line " + std::to_string(e.line) + ": click_px is outside the team view", true);
-      }
-      break;
-    }
-    case ScriptCommand::kAction: apply(e.action); break;
-    case ScriptCommand::kDrag:
-      dragTheta_ = snapshot_.reference.xi.z();
-      dragReferenceTo({e.x, e.y});
-      break;
-    case ScriptCommand::kSpeed: setSpeed(e.speed); break;
-    case ScriptCommand::kSelect: {
-      const int index = session_.robotIndex(e.robotId);
-      if (index >= 0) selectRobot(index);
-      else status("script line " + std::to_string(e.line) + ": no robot " + std::to_string(e.robotId), true);
-      break;
-    }
-    case ScriptCommand::kSave: saveScenario(!e.file.empty() ? e.file : !options_.saveFile.empty() ? options_.saveFile : defaultSavePath()); break;
-    case ScriptCommand::kScreenshot: requestScreenshot(e.file); break;
-    case ScriptCommand::kQuit: quit(); break;
-  }
 }
 
 // --- pacing -------------------------------------------------------------------------
@@ -583,227 +405,6 @@ void PlayApp::afterSample() {
   while (log_.size() > kLogLines) log_.pop_front();
 }
 
-// --- commands -----------------------------------------------------------------------
-
-void PlayApp::status(const std::string& text, bool warning) {
-  status_ = text;
-  statusWarning_ = warning;
-  statusSince_ = Clock::now();
-  for (LogEntry& e : session_.takeLog()) log_.push_back(std::move(e));
-  while (log_.size() > kLogLines) log_.pop_front();
-}
-
-void PlayApp::togglePause() {
-  if (session_.finished()) {
-    status("the run reached its duration: R restarts");
-    return;
-  }
-  paused_ = !paused_;
-  accumulator_ = 0.0;
-  status(paused_ ? "paused" : "running");
-}
-
-void PlayApp::stepOnce() {
-  paused_ = true;
-  ++stepsRequested_;
-}
-
-void PlayApp::setSpeed(double speed) {
-  speed_ = std::clamp(speed, 0.1, 32.0);
-  char text[48];
-  std::snprintf(text, sizeof text, "speed %gx", speed_);
-  status(text);
-}
-
-void PlayApp::changeSpeed(int direction) {
-  const double* begin = std::begin(kSpeeds);
-  const double* end = std::end(kSpeeds);
-  if (direction > 0) {
-    const double* next = std::upper_bound(begin, end, speed_ + 1e-9);
-    setSpeed(next == end ? kSpeeds[std::size(kSpeeds) - 1] : *next);
-  } else {
-    const double* next = std::lower_bound(begin, end, speed_ - 1e-9);
-    setSpeed(next == begin ? kSpeeds[0] : *(next - 1));
-  }
-}
-
-void PlayApp::restart() {
-  finishRecording();
-  session_.restart();
-  history_.clear();
-  plotFormation_.clear();
-  plotEstimation_.clear();
-  accumulator_ = 0.0;
-  draggingReference_ = false;
-  drawer_.camera().reset();
-  runScript(true);
-  advanceOne();
-  status("restarted from t = 0 without the live actions");
-}
-
-void PlayApp::setFollow(bool follow) {
-  if (follow == follow_) return;
-  follow_ = follow;
-  if (follow) {
-    camera_.mode = render::CameraMode::kFollow;
-    cameraDirty_ = true;
-    status("the view follows the team");
-    return;
-  }
-  // Keep what the follow camera shows: its centre, and the width that gives its scale.
-  // The width is measured across the drawer's focus area, whose size only a draw knows,
-  // so one hidden draw at width 1 m tells it.
-  const double ppm = drawer_.camera().pixelsPerMetre();
-  camera_.mode = render::CameraMode::kFixed;
-  camera_.centre = drawer_.camera().centre();
-  camera_.width = 1.0;
-  drawer_.setCamera(camera_);
-  drawer_.setOptions(draw_);
-  std::string error;
-  if (surface_.resize(sceneWidth_, sceneHeight_, error)) {
-    surface_.bind();
-    drawer_.draw(snapshot_, sceneWidth_, sceneHeight_, &history_);
-    camera_.width = drawer_.camera().pixelsPerMetre() / ppm;
-    // Draw once more with the kept view, so that picking and zooming this frame see it.
-    drawer_.setCamera(camera_);
-    drawer_.draw(snapshot_, sceneWidth_, sceneHeight_, &history_);
-  }
-  cameraDirty_ = false;
-  sceneDirty_ = true;
-  status("the view is fixed: drag with the right button to pan, wheel to zoom, F to follow");
-}
-
-void PlayApp::resetView() {
-  follow_ = true;
-  camera_.mode = render::CameraMode::kFollow;
-  cameraDirty_ = true;
-  status("the view follows the team");
-}
-
-void PlayApp::apply(const LiveAction& action) {
-  const ActionResult result = session_.apply(action);
-  status(result.message, !result.ok);
-}
-
-void PlayApp::actOnSelection(ActionKind kind) {
-  if (selectedRobot_ < 0) {
-    status("select a robot first (click it, or Tab)", true);
-    return;
-  }
-  LiveAction action{kind};
-  action.robotId = snapshot_.robots[selectedRobot_].id;
-  apply(action);
-}
-
-void PlayApp::toggleSelectedLink() {
-  if (!selectedLink_) {
-    status("select a link first (click it, or pick it in the Links list)", true);
-    return;
-  }
-  LiveAction action{session_.linkDropped(*selectedLink_) ? ActionKind::kRestoreLink : ActionKind::kDropLink};
-  action.link = *selectedLink_;
-  apply(action);
-}
-
-void PlayApp::selectRobot(int index) {
-  selectedRobot_ = index;
-  selectedLink_.reset();
-}
-
-void PlayApp::selectLink(const LinkRef& link) {
-  selectedLink_ = link;
-  selectedRobot_ = -1;
-}
-
-void PlayApp::clearSelection() {
-  selectedRobot_ = -1;
-  selectedLink_.reset();
-}
-
-void PlayApp::selectNextRobot() {
-  const int n = static_cast<int>(snapshot_.robots.size());
-  for (int k = 1; k <= n; ++k) {
-    const int i = (selectedRobot_ + k + n) % n;
-    if (snapshot_.robots[i].present) {
-      selectRobot(i);
-      return;
-    }
-  }
-}
-
-std::string PlayApp::defaultSavePath() const { return scenario_.name + "-live.toml"; }
-
-void PlayApp::saveScenario(const std::string& file) {
-  std::string error;
-  if (saveLiveRun(session_, file, error)) {
-    status("saved the live run to " + file);
-    std::printf("play: saved %s (t = %.2f s, %zu live faults, %zu holds)\n", file.c_str(), session_.simulation().time(),
-                session_.liveFaults().size(), session_.liveHolds().size());
-    std::fflush(stdout);
-  } else {
-    status("cannot save: " + error, true);
-    std::cerr << "formsim play: cannot save: " << error << "\n";
-    exitCode_ = 1;
-  }
-}
-
-void PlayApp::toggleRecording() {
-  if (recorder_.active()) {
-    finishRecording();
-    return;
-  }
-  LiveRecordingSettings settings;
-  settings.width = scenario_.render.width;
-  settings.height = scenario_.render.height;
-  settings.fps = scenario_.render.fps;
-  settings.overwrite = true;
-  settings.framesDir = options_.recordFrames;
-  settings.videoFile = options_.recordVideo;
-  if (settings.framesDir.empty() && settings.videoFile.empty()) {
-    // An mp4 when ffmpeg is there, else PNG frames.
-    if (!render::findExecutable("ffmpeg").empty()) {
-      settings.videoFile = scenario_.name + "-live.mp4";
-    } else {
-      settings.framesDir = scenario_.name + "-live-frames";
-    }
-  }
-  std::string error;
-  if (!recorder_.start(settings, glfwLoader, error)) {
-    status("cannot record: " + error, true);
-    return;
-  }
-  status("recording to " + recorder_.describe());
-}
-
-void PlayApp::finishRecording() {
-  if (!recorder_.active()) return;
-  const std::int64_t frames = recorder_.frames();
-  std::string error;
-  if (recorder_.finish(error)) {
-    status("recorded " + std::to_string(frames) + " frames to " + recorder_.describe());
-    std::printf("play: recorded %lld frames to %s\n", static_cast<long long>(frames), recorder_.describe().c_str());
-    std::fflush(stdout);
-  } else {
-    status("recording failed: " + error, true);
-  }
-}
-
-void PlayApp::requestScreenshot(const std::string& file) { screenshotRequest_ = file; }
-
-void PlayApp::takeScreenshot() {
-  render::Image image;
-  surface_.readWindow(fbWidth_, fbHeight_, image);
-  std::string error;
-  if (render::writePng(screenshotRequest_, image, render::PngOptions{}, error)) {
-    status("screenshot " + screenshotRequest_);
-  } else {
-    status("cannot write " + screenshotRequest_ + ": " + error, true);
-    std::cerr << "formsim play: cannot write " << screenshotRequest_ << ": " << error << "\n";
-    exitCode_ = 1;
-  }
-  screenshotRequest_.clear();
-}
-
 // --- drawing ------------------------------------------------------------------------
 
 void PlayApp::drawScene() {
@@ -815,11 +416,13 @@ void PlayApp::drawScene() {
   const render::DrawOptions& a = draw_;
   const render::DrawOptions& b = drawnOptions_;
   const bool optionsChanged = a.grid != b.grid || a.trails != b.trails || a.edges != b.edges ||
-                              a.referenceFrame != b.referenceFrame || a.estimatedFrames != b.estimatedFrames ||
-                              a.points != b.points || a.labels != b.labels || a.hud != b.hud || a.chart != b.chart ||
+                              a.referenceFrame != b.referenceFrame ||
+                              a.estimatedFrames != b.estimatedFrames || a.points != b.points ||
+                              a.labels != b.labels || a.hud != b.hud || a.chart != b.chart ||
                               a.legend != b.legend || a.uiScale != b.uiScale;
   const bool resized = sceneWidth_ != drawnWidth_ || sceneHeight_ != drawnHeight_;
-  const bool changed = sceneDirty_ || resized || optionsChanged || cameraDirty_ || draggingReference_;
+  const bool changed =
+      sceneDirty_ || resized || optionsChanged || cameraDirty_ || draggingReference_;
   recentRedraws_ = ((recentRedraws_ << 1) | (changed ? 1u : 0u)) & 0xffu;
   const bool direct = options_.redrawAlways || recentRedraws_ == 0xffu;
   if (!direct && !changed && copyValid_) {

@@ -38,21 +38,6 @@ struct Recording::Impl {
 
   Impl(const scenarios::ScenarioDef& s, const scenarios::ScenarioRunner& run, const RecordingRequest& r)
       : scenario(s), runner(run), recorder(settingsFor(s, r)) {}
-
-  // The faults as the frames show them: what, on whom, when, and whether active now.
-  void fillFaults(const engine::SimulationDef& def) {
-    snapshot.faults.clear();
-    for (const faults::ScheduledFault& f : runner.faultScheduler().schedule()) {
-      engine::SnapshotFault out;
-      out.id = f.def.id;
-      out.kind = std::string(faults::faultKindName(f.def.kind));
-      out.tStart = f.tStart;
-      out.tEnd = f.tEnd;
-      out.active = f.active;
-      for (int r : f.robots) out.robotIds.push_back(def.robots[r].id);
-      snapshot.faults.push_back(std::move(out));
-    }
-  }
 };
 
 Recording::Recording(const scenarios::ScenarioDef& scenario, const scenarios::ScenarioRunner& runner,
@@ -67,7 +52,7 @@ void Recording::afterSample(const engine::Simulation& sim) {
   if (impl_->failed || !impl_->recorder.wants(sim.lastRecord().t)) return;
   sim.fillSnapshot(impl_->snapshot);
   impl_->snapshot.scenarioName = impl_->scenario.name;
-  impl_->fillFaults(sim.def());
+  impl_->runner.faultScheduler().describe(impl_->snapshot.faults);
   if (!impl_->recorder.addFrame(impl_->snapshot)) impl_->failed = true;
 }
 

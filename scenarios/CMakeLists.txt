@@ -22,7 +22,8 @@ set_target_properties(formsim_scenarios PROPERTIES EXPORT_NAME scenarios POSITIO
 target_include_directories(formsim_scenarios PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(formsim_scenarios PUBLIC formsim_engine formsim_faults PRIVATE tomlplusplus::tomlplusplus)
+# toml++ is public: overrides.hpp applies `--set` to a parsed toml::table.
+target_link_libraries(formsim_scenarios PUBLIC formsim_engine formsim_faults tomlplusplus::tomlplusplus)
 
 # Running a scenario and writing its outputs (summary.json, timeseries.csv, events.jsonl).
 find_package(nlohmann_json 3 REQUIRED)
@@ -34,7 +35,7 @@ target_sources(formsim_scenarios PRIVATE
 target_link_libraries(formsim_scenarios PRIVATE nlohmann_json::nlohmann_json)
 
 # [[faults]] and [recovery].
-target_sources(formsim_scenarios PRIVATE src/read_faults.cpp)
+target_sources(formsim_scenarios PRIVATE src/read_faults.cpp src/read_fault_entry.cpp)
 
 # [render]
 target_sources(formsim_scenarios PRIVATE src/read_render.cpp)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds formsim and runs the whole test suite. Installs what is missing first.
-# With --sanitize it also builds and runs the suite with AddressSanitizer and
-# UndefinedBehaviorSanitizer (in build-sanitize/).
+# With --sanitize it also builds and runs the whole suite with AddressSanitizer and
+# UndefinedBehaviorSanitizer (in build-sanitize/, at -O1 with line tables only: the usual
+# sanitizer setting, and it keeps the second build short on CI's two cores).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -16,8 +17,8 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 [ "${1:-}" = "--sanitize" ] || exit 0
 
 echo "== build (AddressSanitizer + UndefinedBehaviorSanitizer)"
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFORMSIM_SANITIZE=ON \
-  -DFORMSIM_BUILD_BENCH=OFF >/dev/null
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+  -DFORMSIM_SANITIZE=ON -DFORMSIM_BUILD_BENCH=OFF >/dev/null
 cmake --build build-sanitize -j"$jobs"
 echo "== tests (sanitizers)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

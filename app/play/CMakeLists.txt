@@ -19,7 +19,6 @@ message(STATUS "formsim play: GLFW ${glfw3_VERSION}, Dear ImGui ${IMGUI_VERSION}
 add_library(formsim_play_core STATIC
   core/live_action.cpp
   core/live_session.cpp
-  core/toml_overrides.cpp
   core/live_run_saver.cpp
   core/input_script.cpp
   core/scene_picking.cpp

@@ -6,6 +6,15 @@
 
 namespace formsim::engine {
 
+const char* roleName(Role role) {
+  switch (role) {
+    case Role::kLeader: return "leader";
+    case Role::kIntelligent: return "intelligent";
+    case Role::kSimple: return "simple";
+  }
+  return "?";
+}
+
 std::int64_t SimulationDef::totalSamples() const {
   return static_cast<std::int64_t>(std::llround(duration / controllerPeriod()));
 }

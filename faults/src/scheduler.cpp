@@ -110,6 +110,21 @@ int FaultScheduler::requiredMessageHistory(const engine::SimulationDef& def, con
   return static_cast<int>(longest) + 1;
 }
 
+void FaultScheduler::describe(std::vector<engine::SnapshotFault>& out) const {
+  out.clear();
+  for (const ScheduledFault& f : faults_) {
+    if (f.cancelled()) continue;
+    engine::SnapshotFault shown;
+    shown.id = f.def.id;
+    shown.kind = std::string(faultKindName(f.def.kind));
+    shown.tStart = f.tStart;
+    shown.tEnd = f.tEnd;
+    shown.active = f.active;
+    for (int r : f.robots) shown.robotIds.push_back(def_.robots[r].id);
+    out.push_back(std::move(shown));
+  }
+}
+
 void FaultScheduler::resolveTargets(ScheduledFault& fault, const engine::Simulation& sim) {
   const int n = static_cast<int>(def_.robots.size());
   auto indexOf = [this](int id) {

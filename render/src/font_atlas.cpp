@@ -34,12 +34,7 @@ bool FontAtlas::open(const std::vector<std::filesystem::path>& searchDirs, std::
     error = "FreeType could not be initialised";
     return false;
   }
-  std::vector<std::filesystem::path> dirs = searchDirs;
-  for (const char* system :
-       {"/usr/share/fonts/truetype/dejavu", "/usr/share/fonts/TTF", "/usr/share/fonts/dejavu",
-        "/usr/local/share/fonts", "/usr/share/fonts/truetype"}) {
-    dirs.emplace_back(system);
-  }
+  const std::vector<std::filesystem::path>& dirs = searchDirs;
   const auto openFirst = [&](const char* file, FT_Face& out) {
     for (const auto& dir : dirs) {
       if (FT_New_Face(faces->library, (dir / file).string().c_str(), 0, &out) == 0) {

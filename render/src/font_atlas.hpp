@@ -36,8 +36,9 @@ class FontAtlas {
   FontAtlas(const FontAtlas&) = delete;
   FontAtlas& operator=(const FontAtlas&) = delete;
 
-  /// Opens DejaVu Sans (regular and bold) from the first of `searchDirs` that holds it,
-  /// then from the system font folders. The error names every place it looked.
+  /// Opens DejaVu Sans (regular and bold) from the first of `searchDirs` that holds it
+  /// (render::defaultFontDirs() lists the usual places). The error names every place it
+  /// looked.
   bool open(const std::vector<std::filesystem::path>& searchDirs, std::string& error);
 
   /// The glyph of `codepoint` at `sizePx` (rounded to whole pixels), baked if new.

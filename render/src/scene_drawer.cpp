@@ -28,6 +28,12 @@ std::vector<std::filesystem::path> defaultFontDirs() {
     dirs.emplace_back(env);
   }
   dirs.emplace_back(std::filesystem::path(FORMSIM_ASSET_DIR) / "fonts");
+  // Where Debian's fonts-dejavu-core puts them, then other distributions' usual places.
+  for (const char* system :
+       {"/usr/share/fonts/truetype/dejavu", "/usr/share/fonts/TTF", "/usr/share/fonts/dejavu",
+        "/usr/local/share/fonts", "/usr/share/fonts/truetype"}) {
+    dirs.emplace_back(system);
+  }
   return dirs;
 }
 

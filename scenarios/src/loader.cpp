@@ -2,10 +2,10 @@
 // overrides and read every table, collecting every problem; the engine's validate() has the
 // last word on a scenario that read cleanly.
 #include <formsim/scenarios/loader.hpp>
+#include <formsim/scenarios/overrides.hpp>
 
 #include "diagnostic_sink.hpp"
 #include "expectation_reader.hpp"
-#include "overrides.hpp"
 #include "fault_readers.hpp"
 #include "render_reader.hpp"
 #include "section_readers.hpp"
@@ -241,7 +241,10 @@ LoadResult loadScenarioText(const std::string& text, const std::string& sourceNa
       result.diagnostics = sink.takeSorted();
       return result;
     }
-    applyOverrides(root, overrides, sink);
+    for (Diagnostic& problem : applyOverrides(root, overrides)) {
+      sink.add(problem.severity, std::move(problem.where), std::move(problem.keyPath),
+               std::move(problem.message));
+    }
     ScenarioDef def = readScenario(root, sourceName, overrides, sink);
     if (!sink.hasErrors()) {
       for (const std::string& problem : engine::validate(def.sim)) {

@@ -1,5 +1,6 @@
-#include "overrides.hpp"
+#include <formsim/scenarios/overrides.hpp>
 
+#include "diagnostic_sink.hpp"
 #include "toml_reader.hpp"
 
 #include <charconv>
@@ -163,11 +164,13 @@ class OverrideApplier {
 
 }  // namespace
 
-void applyOverrides(toml::table& root, std::span<const std::string> overrides,
-                    DiagnosticSink& sink) {
+std::vector<Diagnostic> applyOverrides(toml::table& root,
+                                       std::span<const std::string> overrides) {
+  DiagnosticSink sink{std::string(kOverrideSource)};
   for (const std::string& text : overrides) {
     OverrideApplier(text, sink).apply(root);
   }
+  return sink.takeSorted();
 }
 
 }  // namespace formsim::scenarios

@@ -37,14 +37,6 @@ void appendInt(std::string& out, long long value) {
   out.append(buffer, result.ptr);
 }
 
-const char* roleName(engine::Role role) {
-  switch (role) {
-    case engine::Role::kLeader: return "leader";
-    case engine::Role::kIntelligent: return "intelligent";
-    case engine::Role::kSimple: return "simple";
-  }
-  return "?";
-}
 
 void appendIdList(std::string& out, const std::vector<int>& ids) {
   out += '[';
@@ -82,7 +74,7 @@ void appendTimeseriesRows(const engine::SampleRecord& record, std::string& out) 
     out += ',';
     appendInt(out, r.id);
     out += ',';
-    out += roleName(r.role);
+    out += engine::roleName(r.role);
     for (double v : {r.handPoint.x(), r.handPoint.y(), r.pose.z(), r.odometryHandPoint.x(),
                      r.odometryHandPoint.y(), r.odometryPose.z(), r.estimate.x(), r.estimate.y(),
                      r.estimate.z(), r.trueDesiredPoint.x(), r.trueDesiredPoint.y(), r.estimationError,

@@ -11,14 +11,6 @@ nlohmann::ordered_json summaryObject(const engine::MetricSummary& s) {
           {"settled_max", s.settledMax}};
 }
 
-const char* roleName(engine::Role role) {
-  switch (role) {
-    case engine::Role::kLeader: return "leader";
-    case engine::Role::kIntelligent: return "intelligent";
-    case engine::Role::kSimple: return "simple";
-  }
-  return "?";
-}
 
 }  // namespace
 
@@ -47,7 +39,7 @@ std::string summaryJson(const ScenarioDef& scenario, const engine::Simulation& s
   for (std::size_t i = 0; i < def.robots.size(); ++i) {
     nlohmann::ordered_json r;
     r["id"] = def.robots[i].id;
-    r["role"] = roleName(sim.role(static_cast<int>(i)));
+    r["role"] = engine::roleName(sim.role(static_cast<int>(i)));
     for (engine::Metric m : engine::kAllMetrics) {
       if (m == engine::Metric::kFormationError) continue;
       r[std::string(engine::metricName(m))] = summaryObject(sim.robotSummary(static_cast<int>(i), m));

@@ -118,14 +118,14 @@ TEST(FontAtlasTest, DecodesUtf8AndBakesGreekLetters) {
 }
 
 TEST(FontAtlasTest, MissingFontNamesTheFoldersSearched) {
-  // Only the system folders could help here; with a bogus list first, the message must
-  // still say where it looked whenever nothing is found.
+  // The atlas searches exactly the folders it is given (defaultFontDirs() adds the
+  // system's), so folders without the font fail, and the message says where it looked.
   FontAtlas atlas;
   std::string error;
-  if (atlas.open({"/nonexistent/fonts"}, error)) {
-    GTEST_SKIP() << "a system DejaVu font is installed";
-  }
+  EXPECT_FALSE(atlas.open({"/nonexistent/fonts", FORMSIM_TEST_DATA_DIR}, error));
   EXPECT_NE(error.find("/nonexistent/fonts"), std::string::npos) << error;
+  EXPECT_NE(error.find(FORMSIM_TEST_DATA_DIR), std::string::npos) << error;
+  EXPECT_NE(error.find("fonts-dejavu-core"), std::string::npos) << error;
 }
 
 }  // namespace

@@ -99,4 +99,9 @@ faults::FaultDef liveFaultDef(const LiveAction& action, std::string id, double s
   return def;
 }
 
+std::string roleTitle(engine::Role role) {
+  const std::string name = engine::roleName(role);
+  return role == engine::Role::kLeader ? name : name + " follower";
+}
+
 }  // namespace formsim::play

@@ -63,4 +63,8 @@ faults::FaultDef liveFaultDef(const LiveAction& action, std::string id, double s
 std::string linkName(const LinkRef& link);
 std::string_view graphName(engine::GraphKind graph);
 
+/// A role as the window and its messages say it: "leader", "intelligent follower",
+/// "simple follower".
+std::string roleTitle(engine::Role role);
+
 }  // namespace formsim::play

@@ -1,6 +1,6 @@
 #include "core/live_run_saver.hpp"
 
-#include "core/toml_overrides.hpp"
+#include <formsim/scenarios/overrides.hpp>
 
 #include <toml++/toml.h>
 
@@ -195,7 +195,12 @@ bool liveRunToml(const LiveSession& session, std::string& text, std::string& err
     error = "cannot read " + scenario.sourcePath + " again: " + std::string(e.description());
     return false;
   }
-  if (!applyOverrides(root, scenario.overrides, error)) return false;
+  // The overrides were checked when the scenario loaded; a problem now is a changed file.
+  if (const auto problems = scenarios::applyOverrides(root, scenario.overrides);
+      !problems.empty()) {
+    error = problems.front().format();
+    return false;
+  }
 
   const engine::Simulation& sim = session.simulation();
   const double period = sim.def().controllerPeriod();

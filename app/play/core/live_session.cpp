@@ -23,17 +23,6 @@ bool contains(const std::vector<int>& list, int value) {
   return std::find(list.begin(), list.end(), value) != list.end();
 }
 
-std::string roleName(engine::Role role) {
-  switch (role) {
-    case engine::Role::kLeader:
-      return "leader";
-    case engine::Role::kIntelligent:
-      return "intelligent follower";
-    case engine::Role::kSimple:
-      return "simple follower";
-  }
-  return "?";
-}
 
 std::string seconds(double t) {
   char buffer[32];
@@ -351,7 +340,7 @@ ActionResult LiveSession::apply(const LiveAction& action) {
                                       ? engine::Role::kSimple
                                       : engine::Role::kIntelligent;
       const engine::Role now = intendedRole(r);
-      if (now == wanted) return refuse(robot + " is a " + roleName(wanted) + " already");
+      if (now == wanted) return refuse(robot + " is a " + roleTitle(wanted) + " already");
       // leader_remove demotes leaders only, and faults compose in schedule order with
       // the live ones last. So a leader becomes a follower by one leader_remove on top of
       // whatever made it a leader; a follower changes kind by a leader_add and a
@@ -373,7 +362,7 @@ ActionResult LiveSession::apply(const LiveAction& action) {
         ids = scheduler_->schedule()[addFault(promote)].def.id + " + ";
       }
       ids += scheduler_->schedule()[addFault(action)].def.id;
-      return done(robot + " becomes a " + roleName(wanted) + when + " (" + ids + ")");
+      return done(robot + " becomes a " + roleTitle(wanted) + when + " (" + ids + ")");
     }
     default:
       break;
@@ -384,19 +373,7 @@ ActionResult LiveSession::apply(const LiveAction& action) {
 void LiveSession::fillSnapshot(engine::WorldSnapshot& snapshot) const {
   sim_->fillSnapshot(snapshot);
   snapshot.scenarioName = scenario_.name;
-  snapshot.faults.clear();
-  const engine::SimulationDef& def = sim_->def();
-  for (const faults::ScheduledFault& f : scheduler_->schedule()) {
-    if (f.cancelled()) continue;
-    engine::SnapshotFault out;
-    out.id = f.def.id;
-    out.kind = std::string(faults::faultKindName(f.def.kind));
-    out.tStart = f.tStart;
-    out.tEnd = f.tEnd;
-    out.active = f.active;
-    for (int r : f.robots) out.robotIds.push_back(def.robots[r].id);
-    snapshot.faults.push_back(std::move(out));
-  }
+  scheduler_->describe(snapshot.faults);
 }
 
 std::vector<LogEntry> LiveSession::takeLog() {

@@ -15,17 +15,6 @@ namespace {
 
 ImVec4 colour(render::Color c, float alpha = 1.0f) { return {c.r, c.g, c.b, alpha}; }
 
-const char* roleName(engine::Role role) {
-  switch (role) {
-    case engine::Role::kLeader:
-      return "leader";
-    case engine::Role::kIntelligent:
-      return "intelligent follower";
-    case engine::Role::kSimple:
-      return "simple follower";
-  }
-  return "";
-}
 
 }  // namespace
 
@@ -97,7 +86,7 @@ void PlayApp::drawSelection() {
     ImGui::Text("Robot %d", r.id);
     ImGui::PopFont();
     ImGui::SameLine();
-    ImGui::TextUnformatted(r.alive ? roleName(r.role) : "lost");
+    ImGui::TextUnformatted(r.alive ? roleTitle(r.role).c_str() : "lost");
     ImGui::PushFont(fontSmall_);
     ImGui::Text("estimation error %.2f cm", 100.0 * rec.estimationError);
     ImGui::TextColored(colour(p.inkMuted), "click to select");

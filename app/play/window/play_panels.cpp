@@ -25,17 +25,6 @@ std::string format(const char* fmt, double a) {
   return buffer;
 }
 
-const char* roleName(engine::Role role) {
-  switch (role) {
-    case engine::Role::kLeader:
-      return "leader";
-    case engine::Role::kIntelligent:
-      return "intelligent follower";
-    case engine::Role::kSimple:
-      return "simple follower";
-  }
-  return "";
-}
 
 const char* linkStatusName(engine::LinkStatus s) {
   switch (s) {
@@ -317,7 +306,7 @@ void PlayPanels::selection() {
     ImGui::Text("Robot %d", r.id);
     ImGui::PopFont();
     ImGui::SameLine();
-    ImGui::TextColored(colour(p_.inkSecondary), "%s%s%s", roleName(r.role), r.alive ? "" : ", lost",
+    ImGui::TextColored(colour(p_.inkSecondary), "%s%s%s", roleTitle(r.role).c_str(), r.alive ? "" : ", lost",
                        r.isolated ? ", isolated" : "");
     ImGui::PushFont(a_.fontSmall_);
     ImGui::TextColored(colour(p_.inkSecondary), "error: estimation %.2f cm, tracking %.2f cm",

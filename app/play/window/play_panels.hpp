@@ -16,7 +16,6 @@ namespace formsim::play::panels {
 
 ImVec4 colour(render::Color c, float alpha = 1.0f);
 std::string format(const char* fmt, double a);
-const char* roleName(engine::Role role);
 const char* linkStatusName(engine::LinkStatus s);
 render::Color linkStatusColour(engine::LinkStatus s);
 /// A small filled square in a colour, as in the legend.

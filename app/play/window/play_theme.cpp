@@ -20,10 +20,7 @@ ImVec4 colour(render::Color c, float alpha = -1.0f) {
 }
 
 std::filesystem::path findFont(const char* name) {
-  std::vector<std::filesystem::path> dirs = render::defaultFontDirs();
-  dirs.emplace_back("/usr/share/fonts/truetype/dejavu");
-  dirs.emplace_back("/usr/share/fonts/TTF");
-  for (const auto& dir : dirs) {
+  for (const auto& dir : render::defaultFontDirs()) {
     std::error_code ec;
     const auto path = dir / name;
     if (std::filesystem::is_regular_file(path, ec)) return path;

@@ -21,6 +21,10 @@ enum class Role {
   kSimple,       ///< a follower that listens to every in-neighbour
 };
 
+/// The role as scenario files, outputs and windows spell it: "leader", "intelligent" or
+/// "simple".
+const char* roleName(Role role);
+
 /// What a follower with no usable in-neighbour does with its estimate.
 enum class IsolatedPolicy {
   kDeadReckon,  ///< keep integrating its last rate

@@ -6,6 +6,7 @@
 
 #include <formsim/engine/random.hpp>
 #include <formsim/engine/simulation.hpp>
+#include <formsim/engine/snapshot.hpp>
 #include <formsim/faults/fault_def.hpp>
 
 #include <cstdint>
@@ -70,6 +71,10 @@ class FaultScheduler : public engine::SampleHook {
 
   std::vector<FaultEvent> takeEvents();
   const std::vector<ScheduledFault>& schedule() const { return faults_; }
+
+  /// The faults as frames and windows show them (what, on whom, when, active now), into
+  /// `out`, replacing what it held; cancelled faults are left out.
+  void describe(std::vector<engine::SnapshotFault>& out) const;
 
  private:
   ScheduledFault makeScheduled(FaultDef def, std::size_t index) const;

@@ -71,8 +71,8 @@ class SceneDrawer {
   Palette palette_ = defaultPalette();
 };
 
-/// The folders searched for fonts after the caller's: $FORMSIM_FONT_DIR, then the
-/// project's assets/fonts.
+/// The folders searched for fonts after the caller's: $FORMSIM_FONT_DIR, the project's
+/// assets/fonts, then the system's font folders (Debian's fonts-dejavu-core first).
 std::vector<std::filesystem::path> defaultFontDirs();
 
 }  // namespace formsim::render

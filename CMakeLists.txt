@@ -28,6 +28,11 @@ if(FORMSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports -Wrestrict falsely inside std::string's operator+ when it inlines it at -O2
+# and above (GCC bug 105329, fixed in GCC 13): the warnings are about the library's code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 find_package(box2d 2.4 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -41,6 +41,55 @@ struct FileCloser {
   }
 };
 
+
+// libpng reports errors by longjmp to the setjmp below. The calls that may jump are kept in
+// these functions, which hold no C++ objects of their own, so that a jump skips no
+// destructor and clobbers no local the caller still uses.
+
+bool writeImage(png_structp png, png_infop info, int width, int height, const PngOptions& options,
+                std::vector<std::uint8_t>& out, png_const_bytep* rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_write_fn(png, &out, appendBytes, flushNothing);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               options.alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  // Frames are written once and read rarely: fast compression, no row filters.
+  png_set_compression_level(png, options.compressionLevel);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+  png_set_compression_buffer_size(png, 1 << 17);
+  png_write_info(png, info);
+  if (!options.alpha) {
+    png_set_filler(png, 0, PNG_FILLER_AFTER);  // drop the 4th byte of each pixel
+  }
+  png_write_image(png, const_cast<png_bytepp>(rows));
+  png_write_end(png, nullptr);
+  return true;
+}
+
+// Reads the header of a file whose 8 signature bytes were read, and sets up the
+// transformations that hand back 8-bit RGBA whatever the file holds.
+bool readInfo(png_structp png, png_infop info, std::FILE* file, int& width, int& height) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_init_io(png, file);
+  png_set_sig_bytes(png, 8);
+  png_read_info(png, info);
+  png_set_expand(png);
+  png_set_strip_16(png);
+  png_set_gray_to_rgb(png);
+  png_set_add_alpha(png, 0xFF, PNG_FILLER_AFTER);
+  png_read_update_info(png, info);
+  width = static_cast<int>(png_get_image_width(png, info));
+  height = static_cast<int>(png_get_image_height(png, info));
+  return true;
+}
+
+bool readRows(png_structp png, png_bytep* rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_image(png, rows);
+  png_read_end(png, nullptr);
+  return true;
+}
+
 }  // namespace
 
 bool encodePng(std::span<const std::uint8_t> rgba, int width, int height, const PngOptions& options,
@@ -60,31 +109,17 @@ bool encodePng(std::span<const std::uint8_t> rgba, int width, int height, const 
     return false;
   }
   std::vector<png_const_bytep> rows(static_cast<std::size_t>(height));
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    error = "PNG encoding failed: " + state.message;
-    return false;
-  }
-  png_set_write_fn(png, &out, appendBytes, flushNothing);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-               options.alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  // Frames are written once and read rarely: fast compression, no row filters.
-  png_set_compression_level(png, options.compressionLevel);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-  png_set_compression_buffer_size(png, 1 << 17);
-  png_write_info(png, info);
-  if (!options.alpha) {
-    png_set_filler(png, 0, PNG_FILLER_AFTER);  // drop the 4th byte of each pixel
-  }
   const std::size_t stride = static_cast<std::size_t>(width) * 4;
   for (int y = 0; y < height; ++y) {
     rows[static_cast<std::size_t>(y)] = rgba.data() + stride * y;
   }
   out.reserve(stride * height / 8);
-  png_write_image(png, const_cast<png_bytepp>(rows.data()));
-  png_write_end(png, nullptr);
+  const bool written = writeImage(png, info, width, height, options, out, rows.data());
   png_destroy_write_struct(&png, &info);
+  if (!written) {
+    error = "PNG encoding failed: " + state.message;
+    return false;
+  }
   return true;
 }
 
@@ -126,31 +161,23 @@ bool readPng(const std::filesystem::path& path, Image& image, std::string& error
     error = "libpng could not allocate a decoder";
     return false;
   }
+  int width = 0, height = 0;
+  bool decoded = readInfo(png, info, file.get(), width, height);
   std::vector<png_bytep> rows;
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_read_struct(&png, &info, nullptr);
+  if (decoded) {
+    image.resize(width, height);
+    rows.resize(static_cast<std::size_t>(height));
+    for (int y = 0; y < height; ++y) {
+      rows[static_cast<std::size_t>(y)] =
+          image.rgba.data() + static_cast<std::size_t>(y) * width * 4;
+    }
+    decoded = readRows(png, rows.data());
+  }
+  png_destroy_read_struct(&png, &info, nullptr);
+  if (!decoded) {
     error = "cannot decode " + path.string() + ": " + state.message;
     return false;
   }
-  png_init_io(png, file.get());
-  png_set_sig_bytes(png, 8);
-  png_read_info(png, info);
-  // Whatever the file holds, hand back 8-bit RGBA.
-  png_set_expand(png);
-  png_set_strip_16(png);
-  png_set_gray_to_rgb(png);
-  png_set_add_alpha(png, 0xFF, PNG_FILLER_AFTER);
-  png_read_update_info(png, info);
-  const int width = static_cast<int>(png_get_image_width(png, info));
-  const int height = static_cast<int>(png_get_image_height(png, info));
-  image.resize(width, height);
-  rows.resize(static_cast<std::size_t>(height));
-  for (int y = 0; y < height; ++y) {
-    rows[static_cast<std::size_t>(y)] = image.rgba.data() + static_cast<std::size_t>(y) * width * 4;
-  }
-  png_read_image(png, rows.data());
-  png_read_end(png, nullptr);
-  png_destroy_read_struct(&png, &info, nullptr);
   return true;
 }
 

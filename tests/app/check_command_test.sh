@@ -4,17 +4,7 @@
 # Usage: check_command_test.sh FORMSIM PROJECT_DIR WORK_DIR
 set -u
 formsim=$1; project=$2; work=$3
-rm -rf "$work"; mkdir -p "$work"
-failures=0; passes=0
-check() {  # check NAME CONDITION...
-  local name=$1; shift
-  if "$@"; then passes=$((passes + 1)); else echo "FAIL: $name"; failures=$((failures + 1)); fi
-}
-expect_code() {  # expect_code CODE command...
-  local want=$1; shift
-  "$@" >"$work/out" 2>"$work/err"; local got=$?
-  [ "$got" -eq "$want" ] || { echo "  exit $got, wanted $want: $*"; sed 's/^/  | /' "$work/err" | head -8; return 1; }
-}
+source "$(dirname "$0")/check_lib.sh"
 case1=$project/scenarios/paper/case1.toml
 lossy=$project/tests/data/expectations/lossy_pair.toml
 
@@ -73,5 +63,4 @@ sed -i 's/ [0-9a-f]\{16\}$/ 0123456789abcdef/' "$work/pins.txt"
 check "digest mismatch fails" expect_code 1 "$formsim" check "$case1" --digests "$work/pins.txt"
 check "mismatch says regenerate" grep -q "regenerate" "$work/err"
 
-echo "$passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish

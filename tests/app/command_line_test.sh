@@ -4,17 +4,7 @@
 # Usage: command_line_test.sh FORMSIM PROJECT_DIR WORK_DIR
 set -u
 formsim=$1; project=$2; work=$3
-rm -rf "$work"; mkdir -p "$work"
-failures=0; passes=0
-check() {  # check NAME CONDITION...
-  local name=$1; shift
-  if "$@"; then passes=$((passes + 1)); else echo "FAIL: $name"; failures=$((failures + 1)); fi
-}
-expect_code() {  # expect_code CODE command...
-  local want=$1; shift
-  "$@" >"$work/out" 2>"$work/err"; local got=$?
-  [ "$got" -eq "$want" ] || { echo "  exit $got, wanted $want: $*"; sed 's/^/  | /' "$work/err" | head -5; return 1; }
-}
+source "$(dirname "$0")/check_lib.sh"
 case1=$project/scenarios/paper/case1.toml
 
 check "top-level help" expect_code 0 "$formsim" --help
@@ -61,5 +51,4 @@ check "same timeseries twice" cmp -s "$work/run1/timeseries.csv" "$work/run2/tim
 check "--duration" expect_code 0 "$formsim" run "$case1" --out "$work/short" --duration 2 --quiet
 check "--duration shortens" grep -q '"steps": 200' "$work/short/summary.json"
 
-echo "$passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish

@@ -4,17 +4,7 @@
 # Usage: run_expectations_test.sh FORMSIM PROJECT_DIR WORK_DIR
 set -u
 formsim=$1; project=$2; work=$3
-rm -rf "$work"; mkdir -p "$work"
-failures=0; passes=0
-check() {  # check NAME CONDITION...
-  local name=$1; shift
-  if "$@"; then passes=$((passes + 1)); else echo "FAIL: $name"; failures=$((failures + 1)); fi
-}
-expect_code() {  # expect_code CODE command...
-  local want=$1; shift
-  "$@" >"$work/out" 2>"$work/err"; local got=$?
-  [ "$got" -eq "$want" ] || { echo "  exit $got, wanted $want: $*"; sed 's/^/  | /' "$work/err" | head -8; return 1; }
-}
+source "$(dirname "$0")/check_lib.sh"
 check "passing expectations exit 0" expect_code 0 "$formsim" run "$project/scenarios/paper/case1.toml" --out "$work/ok" --quiet
 check "summary lists expectations" grep -q '"name": "formation error <= 1 cm after 10 s"' "$work/ok/summary.json"
 check "summary has margins" grep -q '"margin": ' "$work/ok/summary.json"
@@ -22,5 +12,4 @@ check "a failing expectation exits 1" expect_code 1 "$formsim" run "$project/tes
 check "the failure is named" grep -q "expectation failed: an impossible bound" "$work/err"
 check "outputs are still written" test -s "$work/fail/summary.json"
 check "summary says it failed" grep -q '"passed": false' "$work/fail/summary.json"
-echo "$passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish

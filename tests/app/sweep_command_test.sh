@@ -4,17 +4,7 @@
 # Usage: sweep_command_test.sh FORMSIM PROJECT_DIR WORK_DIR
 set -u
 formsim=$1; project=$2; work=$3
-rm -rf "$work"; mkdir -p "$work"
-failures=0; passes=0
-check() {  # check NAME CONDITION...
-  local name=$1; shift
-  if "$@"; then passes=$((passes + 1)); else echo "FAIL: $name"; failures=$((failures + 1)); fi
-}
-expect_code() {  # expect_code CODE command...
-  local want=$1; shift
-  "$@" >"$work/out" 2>"$work/err"; local got=$?
-  [ "$got" -eq "$want" ] || { echo "  exit $got, wanted $want: $*"; sed 's/^/  | /' "$work/err" | head -8; return 1; }
-}
+source "$(dirname "$0")/check_lib.sh"
 rows() { echo $(($(wc -l <"$1") - 1)); }
 sweep=$project/scenarios/sweeps/loss_delay.sweep.toml
 
@@ -81,5 +71,4 @@ check "refusal at the axis' line" grep -q "bad.sweep.toml:3: error: axis faults.
 check "no results for bad input" test ! -e "$work/bad/results.csv"
 check "unknown key" expect_code 2 "$formsim" sweep <(printf '[sweep]\nscenario = "x.toml"\nseed = 1\n') --out "$work/y"
 
-echo "$passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish

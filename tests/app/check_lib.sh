@@ -1,0 +1,19 @@
+# Sourced by the command tests: `check NAME CONDITION...` counts a pass or prints a
+# failure, `expect_code CODE COMMAND...` runs a command with its output in $work/out and
+# $work/err and says when its exit code is not CODE, `finish` prints the counts and sets
+# the test's exit status. Expects formsim, project and work set; empties $work.
+rm -rf "$work"; mkdir -p "$work"
+failures=0; passes=0
+check() {  # check NAME CONDITION...
+  local name=$1; shift
+  if "$@"; then passes=$((passes + 1)); else echo "FAIL: $name"; failures=$((failures + 1)); fi
+}
+expect_code() {  # expect_code CODE command...
+  local want=$1; shift
+  "$@" >"$work/out" 2>"$work/err"; local got=$?
+  [ "$got" -eq "$want" ] || { echo "  exit $got, wanted $want: $*"; sed 's/^/  | /' "$work/err" | head -8; return 1; }
+}
+finish() {
+  echo "$passes passed, $failures failed"
+  [ "$failures" -eq 0 ]
+}

@@ -73,19 +73,19 @@ std::vector<engine::Edge> topologyEdges(const TopologyDef& def,
       break;
     case Topology::kKNearest:
       for (int i = 0; i < n; ++i) {
-        std::vector<int> others;
+        // Squared distances compare exactly; the index breaks ties deterministically. Only
+        // the k nearest are ordered (a 10,000-robot team would otherwise sort 10,000 lists).
+        std::vector<std::pair<double, int>> others;
+        others.reserve(static_cast<std::size_t>(n));
         for (int j = 0; j < n; ++j) {
           if (j != i) {
-            others.push_back(j);
+            others.emplace_back((offsets[j] - offsets[i]).squaredNorm(), j);
           }
         }
-        // Squared distances compare exactly; the index breaks ties deterministically.
-        std::stable_sort(others.begin(), others.end(), [&](int a, int b) {
-          return (offsets[a] - offsets[i]).squaredNorm() < (offsets[b] - offsets[i]).squaredNorm();
-        });
         const int take = std::min<int>(std::max(def.k, 0), static_cast<int>(others.size()));
+        std::partial_sort(others.begin(), others.begin() + take, others.end());
         for (int m = 0; m < take; ++m) {
-          addEdge(edges, others[m], i, def.bidirectional);
+          addEdge(edges, others[m].second, i, def.bidirectional);
         }
       }
       break;

@@ -26,6 +26,10 @@ add_test(NAME app/command_line
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-work)
 set_tests_properties(app/command_line PROPERTIES TIMEOUT 300)
 
+# The memory benchmark's scene is too large to run in the suite; it must at least load.
+add_test(NAME app/bench_scene_validates
+         COMMAND $<TARGET_FILE:formsim> validate ${PROJECT_SOURCE_DIR}/bench/grid10k.toml)
+
 find_package(nlohmann_json REQUIRED)
 formsim_add_test_binary(formsim_app_tests
   SOURCES

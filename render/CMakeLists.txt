@@ -39,7 +39,9 @@ target_include_directories(formsim_render PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(formsim_render
   PUBLIC formsim_engine
-  PRIVATE PkgConfig::OSMESA Freetype::Freetype PNG::PNG Threads::Threads)
+  PRIVATE Freetype::Freetype PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
+# OSMesa's header only: the library is opened at run time (offscreen_context.cpp says why).
+target_include_directories(formsim_render PRIVATE ${OSMESA_INCLUDE_DIRS})
 # Fonts are looked up at run time; the project's assets/fonts is one of the places.
 target_compile_definitions(formsim_render PRIVATE FORMSIM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 

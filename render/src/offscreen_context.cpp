@@ -1,6 +1,7 @@
 #include <formsim/render/offscreen_context.hpp>
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 #include <malloc.h>
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -18,8 +19,58 @@ namespace {
 using GetStringFn = const unsigned char* (*)(unsigned);
 using FinishFn = void (*)();
 
+// OSMesa is opened when the first context is made, not linked: it pulls in LLVM, whose
+// relocation costs about 80 ms at every start of the program, also for the many runs that
+// draw nothing (formsim run without --frames, check, sweep).
+struct OsMesa {
+  decltype(&::OSMesaCreateContextAttribs) createContextAttribs = nullptr;
+  decltype(&::OSMesaDestroyContext) destroyContext = nullptr;
+  decltype(&::OSMesaMakeCurrent) makeCurrent = nullptr;
+  decltype(&::OSMesaGetCurrentContext) getCurrentContext = nullptr;
+  decltype(&::OSMesaGetColorBuffer) getColorBuffer = nullptr;
+  decltype(&::OSMesaPixelStore) pixelStore = nullptr;
+  decltype(&::OSMesaGetProcAddress) getProcAddress = nullptr;
+  std::string error;  ///< why it could not be opened; empty when it was
+
+  bool loaded() const { return error.empty(); }
+};
+
+template <typename Fn>
+bool bind(void* library, const char* name, Fn& out) {
+  out = reinterpret_cast<Fn>(dlsym(library, name));
+  return out != nullptr;
+}
+
+const OsMesa& osMesa() {
+  static const OsMesa lib = [] {
+    OsMesa l;
+    void* library = nullptr;
+    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
+      library = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+      if (library != nullptr) break;
+    }
+    if (library == nullptr) {
+      const char* why = dlerror();
+      l.error = std::string("cannot load OSMesa (Debian package libosmesa6): ") +
+                (why != nullptr ? why : "not found");
+      return l;
+    }
+    if (!bind(library, "OSMesaCreateContextAttribs", l.createContextAttribs) ||
+        !bind(library, "OSMesaDestroyContext", l.destroyContext) ||
+        !bind(library, "OSMesaMakeCurrent", l.makeCurrent) ||
+        !bind(library, "OSMesaGetCurrentContext", l.getCurrentContext) ||
+        !bind(library, "OSMesaGetColorBuffer", l.getColorBuffer) ||
+        !bind(library, "OSMesaPixelStore", l.pixelStore) ||
+        !bind(library, "OSMesaGetProcAddress", l.getProcAddress)) {
+      l.error = "the OSMesa library found lacks the OSMesa 11.2 functions";
+    }
+    return l;  // the library stays open for the life of the process
+  }();
+  return lib;
+}
+
 std::string glString(unsigned name) {
-  auto fn = reinterpret_cast<GetStringFn>(OSMesaGetProcAddress("glGetString"));
+  auto fn = reinterpret_cast<GetStringFn>(osMesa().getProcAddress("glGetString"));
   const unsigned char* s = fn != nullptr ? fn(name) : nullptr;
   return s != nullptr ? reinterpret_cast<const char*>(s) : "?";
 }
@@ -28,12 +79,13 @@ std::string glString(unsigned name) {
 
 OffscreenContext::~OffscreenContext() {
   if (context_ != nullptr) {
-    OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+    osMesa().destroyContext(static_cast<OSMesaContext>(context_));
   }
 }
 
 void* OffscreenContext::procAddress(const char* name) {
-  return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+  const OsMesa& lib = osMesa();
+  return lib.loaded() ? reinterpret_cast<void*>(lib.getProcAddress(name)) : nullptr;
 }
 
 bool OffscreenContext::create(int width, int height, std::string& error) {
@@ -62,7 +114,12 @@ bool OffscreenContext::create(int width, int height, std::string& error) {
     return true;
   }();
   (void)heapKept;
-  OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  const OsMesa& lib = osMesa();
+  if (!lib.loaded()) {
+    error = lib.error;
+    return false;
+  }
+  OSMesaContext ctx = lib.createContextAttribs(attribs, nullptr);
   if (ctx == nullptr) {
     error =
         "OSMesa could not create an OpenGL 3.3 core context (Mesa with llvmpipe, libosmesa6, is "
@@ -105,28 +162,29 @@ bool OffscreenContext::makeCurrent() {
     return false;
   }
   std::uint8_t* pixels = target_ != nullptr ? target_ : buffer_.data();
-  if (OSMesaGetCurrentContext() == context_) {
+  const OsMesa& lib = osMesa();
+  if (lib.getCurrentContext() == context_) {
     // Already current on this buffer: nothing to do (a rebind costs a framebuffer lookup).
     void* current = nullptr;
     GLint w = 0, h = 0, format = 0;
-    if (OSMesaGetColorBuffer(static_cast<OSMesaContext>(context_), &w, &h, &format, &current) !=
+    if (lib.getColorBuffer(static_cast<OSMesaContext>(context_), &w, &h, &format, &current) !=
             0 &&
         current == pixels && w == width_ && h == height_) {
       return true;
     }
   }
-  if (OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), pixels, GL_UNSIGNED_BYTE, width_,
-                        height_) == 0) {
+  if (lib.makeCurrent(static_cast<OSMesaContext>(context_), pixels, GL_UNSIGNED_BYTE, width_,
+                      height_) == 0) {
     return false;
   }
   // Row 0 of the buffer is the top of the image, as image files want it.
-  OSMesaPixelStore(OSMESA_Y_UP, 0);
+  lib.pixelStore(OSMESA_Y_UP, 0);
   return true;
 }
 
 std::span<const std::uint8_t> OffscreenContext::finishFrame() {
   // glFinish makes OSMesa copy the rendered image into our buffer.
-  if (auto finish = reinterpret_cast<FinishFn>(OSMesaGetProcAddress("glFinish"));
+  if (auto finish = reinterpret_cast<FinishFn>(osMesa().getProcAddress("glFinish"));
       finish != nullptr) {
     finish();
   }

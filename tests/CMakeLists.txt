@@ -11,6 +11,9 @@ function(formsim_add_test_binary name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  # GoogleTest's header is a second of parsing in each of some fifty test files, twice in CI
+  # (the normal and the sanitizer build): parse it once per test binary.
+  target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
   target_compile_definitions(${name} PRIVATE
     FORMSIM_TEST_DATA_DIR="${FORMSIM_TEST_DATA_DIR}"
     FORMSIM_SCENARIO_DIR="${FORMSIM_SCENARIO_DIR}")

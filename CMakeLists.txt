@@ -28,10 +28,12 @@ if(FORMSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
-# GCC 12 reports -Wrestrict falsely inside std::string's operator+ when it inlines it at -O2
-# and above (GCC bug 105329, fixed in GCC 13): the warnings are about the library's code.
+# GCC 12 reports -Wrestrict, -Warray-bounds and -Wstringop-overflow falsely inside
+# std::string when it inlines its copies at -O2 and above (GCC bugs 105329 and 105651, fixed
+# in GCC 13): the warnings point into the library's headers, not at this code. Real
+# out-of-bounds accesses are what the AddressSanitizer pass of the suite is for.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  add_compile_options(-Wno-restrict)
+  add_compile_options(-Wno-restrict -Wno-array-bounds -Wno-stringop-overflow)
 endif()
 
 find_package(box2d 2.4 REQUIRED)

@@ -4,6 +4,9 @@
 #include <dlfcn.h>
 #include <malloc.h>
 
+#include <cstdlib>
+#include <thread>
+
 #if defined(__SANITIZE_ADDRESS__)
 // Mesa keeps OSMesa's framebuffers in a process-wide list that it never frees, so every
 // program that renders off screen "leaks" them at exit. Weak, so that a program with
@@ -44,6 +47,11 @@ bool bind(void* library, const char* name, Fn& out) {
 const OsMesa& osMesa() {
   static const OsMesa lib = [] {
     OsMesa l;
+    // Frames are encoded on worker threads, one per hardware thread. On a machine with
+    // few cores, llvmpipe's own rasteriser threads compete with them: measured on 2 cores,
+    // rasterising in the drawing thread took frames to PNG from 103 to 113-116 frames/s.
+    // With more cores its threads pay for themselves. A value the user set is kept.
+    if (std::thread::hardware_concurrency() < 4) setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
     void* library = nullptr;
     for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
       library = dlopen(name, RTLD_NOW | RTLD_LOCAL);

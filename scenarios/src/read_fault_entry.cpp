@@ -43,11 +43,7 @@ std::string_view whyTargetsRequired(FaultKind kind) {
   }
 }
 
-// append() rather than operator+: GCC 12 warns falsely (-Wrestrict) on "..." + string.
-std::string quote(std::string_view s) {
-  std::string out(1, '"');
-  return out.append(s).append(1, '"');
-}
+std::string quote(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
 std::string unknownRobotMessage(std::int64_t id, const TeamIndex& team) {
   return "unknown robot id " + std::to_string(id) + " (robots are " + team.describeIds() + ")";

@@ -64,11 +64,10 @@ void reportOtherKindsKeys(TableReader& table, FaultKind kind) {
       list += (i == 0 ? "" : i + 1 == owners.size() ? " and " : ", ") + owners[i];
     }
     const toml::source_region& where = key.source().begin.line > 0 ? key.source() : node.source();
-    // append() rather than operator+: GCC 12 warns falsely (-Wrestrict) on "..." + string.
-    std::string message(1, '`');
-    message.append(name).append("` is a key of ").append(owners.size() == 1 ? "kind " : "kinds ");
-    message.append(list).append(", not of ").append(kindName(kind));
-    table.sink().error(where, table.pathOf(name), std::move(message));
+    table.sink().error(where, table.pathOf(name),
+                       "`" + std::string(name) + "` is a key of " +
+                           (owners.size() == 1 ? "kind " : "kinds ") + list + ", not of " +
+                           kindName(kind));
     table.get(name);  // reported here, not again as unknown
   }
 }

@@ -2,6 +2,7 @@
 // scene): the selection, the robot under the pointer with its tooltip, the selected
 // link, and the reference handle.
 #include "window/play_app.hpp"
+#include "window/play_panels.hpp"
 
 #include <formsim/render/palette.hpp>
 
@@ -11,12 +12,7 @@
 
 namespace formsim::play {
 
-namespace {
-
-ImVec4 colour(render::Color c, float alpha = 1.0f) { return {c.r, c.g, c.b, alpha}; }
-
-
-}  // namespace
+using panels::colour;
 
 // The selection, the hovered robot and the reference handle, drawn over the team view
 // (ImGui's background list is drawn first, on top of the blitted scene).

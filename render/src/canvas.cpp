@@ -4,28 +4,13 @@
 #include <cmath>
 
 namespace formsim::render {
-namespace {
-
-// Discs and strokes are rounded boxes too (a disc: radius = half size; a round-capped
-// stroke: a capsule), so most shapes share one shader and one draw call.
-// Dashed strokes have their own kind so that the common solid shapes skip the dash code.
-enum ShapeKind { kBoxShape = 0, kDashShape = 1, kTriangleShape = 2, kGlyphShape = 3 };
-
-}  // namespace
 
 Canvas::Canvas(FontAtlas* atlas) : atlas_(atlas), groups_(1, Group{0, ClipRect{}}) {}
 
 namespace {
 
-void setColor(float* out, Color c) {
-  out[0] = c.r;
-  out[1] = c.g;
-  out[2] = c.b;
-  out[3] = c.a;
-}
-
-ShapeInstance makeShape(ShapeKind kind, Point centre, Point half, float cosA, float sinA, float p0,
-                        float p1, Color fill, Color aux) {
+ShapeInstance makeShape(ShapeKind kind, Point centre, Point half, float cosA, float sinA,
+                        float p0, float p1, Color fill) {
   ShapeInstance s{};
   s.geometry[0] = centre.x();
   s.geometry[1] = centre.y();
@@ -35,9 +20,10 @@ ShapeInstance makeShape(ShapeKind kind, Point centre, Point half, float cosA, fl
   s.frame[1] = sinA;
   s.frame[2] = p0;
   s.frame[3] = p1;
-  setColor(s.fill, fill);
-  setColor(s.aux, aux);
-  s.kind[0] = static_cast<float>(kind);
+  for (int k = 0; k < 4; ++k) {
+    s.fill[k] = fill.byte(k);
+  }
+  s.kind = kind;
   return s;
 }
 
@@ -65,10 +51,11 @@ void Canvas::drawOrder(std::vector<std::uint32_t>& order, std::vector<Batch>& ba
     const std::size_t begin = groups_[g].start;
     const std::size_t end = g + 1 < groups_.size() ? groups_[g + 1].start : instances_.size();
     // Kind by kind, keeping the order added within each kind.
-    for (int kind = kBoxShape; kind <= kGlyphShape; ++kind) {
+    for (int k = 0; k < kShapeKinds; ++k) {
+      const auto kind = static_cast<ShapeKind>(k);
       const std::size_t first = order.size();
       for (std::size_t i = begin; i < end; ++i) {
-        if (static_cast<int>(instances_[i].kind[0]) == kind) {
+        if (instances_[i].kind == kind) {
           order.push_back(static_cast<std::uint32_t>(i));
         }
       }
@@ -79,14 +66,45 @@ void Canvas::drawOrder(std::vector<std::uint32_t>& order, std::vector<Batch>& ba
   }
 }
 
+void Canvas::pixelRect(Point min, Point max, Color fill) {
+  const Point a = min.cwiseMin(max).array().round(), b = min.cwiseMax(max).array().round();
+  if (fill.a <= 0.0f || a.x() >= b.x() || a.y() >= b.y()) {
+    return;
+  }
+  push(makeShape(ShapeKind::kPixelRect, (a + b) * 0.5f, (b - a) * 0.5f, 1.0f, 0.0f, 0.0f, 0.0f,
+                 fill));
+}
+
+void Canvas::pushBox(Point centre, Point half, float cosA, float sinA, float radius,
+                     float ringWidth, Color fill) {
+  push(makeShape(ShapeKind::kBox, centre, half, cosA, sinA, radius, ringWidth, fill));
+}
+
 void Canvas::box(Point centre, Point halfSize, float angle, float radius, Color fill, Color outline,
                  float outlineWidth) {
-  if (fill.a <= 0.0f && (outline.a <= 0.0f || outlineWidth <= 0.0f)) {
+  const bool outlined = outline.a > 0.0f && outlineWidth > 0.0f;
+  if (fill.a <= 0.0f && !outlined) {
     return;
   }
   radius = std::clamp(radius, 0.0f, std::min(halfSize.x(), halfSize.y()));
-  push(makeShape(kBoxShape, centre, halfSize, std::cos(angle), std::sin(angle), radius,
-                 outlineWidth, fill, outline));
+  const float c = std::cos(angle), s = std::sin(angle);
+  if (!outlined) {
+    pushBox(centre, halfSize, c, s, radius, 0.0f, fill);
+    return;
+  }
+  const float w = outlineWidth, shortest = std::min(halfSize.x(), halfSize.y());
+  if (w >= shortest) {  // all outline
+    pushBox(centre, halfSize, c, s, radius, 0.0f, outline);
+    return;
+  }
+  // The fill reaches under the middle of the ring, so no seam of background shows
+  // between their anti-aliased edges.
+  if (fill.a > 0.0f) {
+    const float inset = 0.5f * w;
+    pushBox(centre, halfSize - Point(inset, inset), c, s, std::max(radius - inset, 0.0f), 0.0f,
+            fill);
+  }
+  pushBox(centre, halfSize, c, s, radius, w, outline);
 }
 
 void Canvas::rect(Point min, Point max, Color fill, float radius, Color outline,
@@ -94,12 +112,43 @@ void Canvas::rect(Point min, Point max, Color fill, float radius, Color outline,
   box((min + max) * 0.5f, (max - min).cwiseAbs() * 0.5f, 0.0f, radius, fill, outline, outlineWidth);
 }
 
+void Canvas::panel(Point min, Point max, Color fill, float radius, Color outline,
+                   float outlineWidth) {
+  const Point centre = (min + max) * 0.5f, half = (max - min).cwiseAbs() * 0.5f;
+  const bool outlined = outline.a > 0.0f && outlineWidth > 0.0f;
+  const float w = outlined ? outlineWidth : 0.0f;
+  radius = std::clamp(radius, 0.0f, std::min(half.x(), half.y()));
+  // The fill as rect() draws it: reaching under the middle of the outline.
+  const Point fillHalf = half - Point(0.5f * w, 0.5f * w);
+  const float fillRadius = std::max(radius - 0.5f * w, 0.0f);
+  // The flat middle, on whole pixels and a pixel clear of the rounded corners and the
+  // soft edge. The fill is shaded only around it: its quads leave exactly the middle's
+  // pixels out, so every pixel is filled once.
+  const float margin = fillRadius + 1.0f;
+  const Point lo = (centre - fillHalf + Point(margin, margin)).array().ceil();
+  const Point hi = (centre + fillHalf - Point(margin, margin)).array().floor();
+  if (fill.a <= 0.0f || hi.x() - lo.x() < 8.0f || hi.y() - lo.y() < 8.0f) {
+    rect(min, max, fill, radius, outline, outlineWidth);
+    return;
+  }
+  pixelRect(lo, hi, fill);
+  ShapeInstance band = makeShape(ShapeKind::kBox, centre, fillHalf, 1.0f, 0.0f, fillRadius, 0.0f,
+                                 fill);
+  band.aux[0] = lo.x() - centre.x();
+  band.aux[1] = lo.y() - centre.y();
+  band.aux[2] = hi.x() - centre.x();
+  band.aux[3] = hi.y() - centre.y();
+  push(band);
+  if (outlined) {
+    pushBox(centre, half, 1.0f, 0.0f, radius, w, outline);
+  }
+}
+
 void Canvas::disc(Point centre, float radius, Color fill, Color outline, float outlineWidth) {
   if (radius <= 0.0f) {
     return;
   }
-  push(makeShape(kBoxShape, centre, {radius, radius}, 1.0f, 0.0f, radius, outlineWidth, fill,
-                 outline));
+  box(centre, {radius, radius}, 0.0f, radius, fill, outline, outlineWidth);
 }
 
 void Canvas::ring(Point centre, float radius, float width, Color color) {
@@ -122,13 +171,14 @@ void Canvas::line(Point a, Point b, const Stroke& stroke, float phase) {
   }
   const float hw = 0.5f * width;
   const bool round = stroke.cap == Cap::kRound;
-  ShapeInstance s = makeShape(kBoxShape, (a + b) * 0.5f, {0.5f * length + (round ? hw : 0.0f), hw},
-                              d.x(), d.y(), round ? hw : 0.0f, 0.0f, color, Color{});
+  ShapeInstance s = makeShape(ShapeKind::kBox, (a + b) * 0.5f,
+                              {0.5f * length + (round ? hw : 0.0f), hw}, d.x(), d.y(),
+                              round ? hw : 0.0f, 0.0f, color);
   if (stroke.dash > 0.0f) {
-    s.kind[0] = static_cast<float>(kDashShape);
-    s.kind[1] = stroke.dash;
-    s.kind[2] = std::max(stroke.gap, 0.5f);
-    s.kind[3] = phase + 0.5f * length;  // dash phase at the shape's local x = 0
+    s.kind = ShapeKind::kDash;
+    s.aux[0] = stroke.dash;
+    s.aux[1] = std::max(stroke.gap, 0.5f);
+    s.aux[2] = phase + 0.5f * length;  // dash phase at the shape's local x = 0
   }
   push(s);
 }
@@ -147,8 +197,8 @@ void Canvas::arrowHead(Point tip, Point direction, float length, float halfWidth
     return;
   }
   const Point d = direction / n;
-  push(makeShape(kTriangleShape, tip - d * (0.5f * length), {0.5f * length, halfWidth}, d.x(),
-                 d.y(), 0.0f, 0.0f, color, Color{}));
+  push(makeShape(ShapeKind::kTriangle, tip - d * (0.5f * length), {0.5f * length, halfWidth},
+                 d.x(), d.y(), 0.0f, 0.0f, color));
 }
 
 FontMetrics Canvas::metrics(float size, FontFace face) const {
@@ -216,8 +266,8 @@ void Canvas::glyphs(Point origin, std::string_view utf8, const TextStyle& style)
       const float x0 = std::round(pen) + static_cast<float>(g.bearingX);
       const float y0 = origin.y() - static_cast<float>(g.bearingY);
       const Point half(0.5f * static_cast<float>(g.width), 0.5f * static_cast<float>(g.height));
-      ShapeInstance s = makeShape(kGlyphShape, Point(x0, y0) + half, half, 1.0f, 0.0f, 0.0f, 0.0f,
-                                  style.color, Color{});
+      ShapeInstance s = makeShape(ShapeKind::kGlyph, Point(x0, y0) + half, half, 1.0f, 0.0f,
+                                  0.0f, 0.0f, style.color);
       // Atlas texel coordinates: the shader divides by the atlas size, which may still grow.
       s.aux[0] = static_cast<float>(g.x);
       s.aux[1] = static_cast<float>(g.y);

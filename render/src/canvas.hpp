@@ -1,13 +1,19 @@
 #pragma once
 // A list of anti-aliased 2-D shapes in pixel coordinates (origin top-left, y down),
 // built on the CPU and drawn by CanvasRenderer. Every shape is a quad whose fragment
-// shader evaluates a signed distance, so edges are smooth without multisampling.
+// shader evaluates a signed distance, so edges are smooth without multisampling;
+// pixel rectangles (floors, bands, 1-px rules) skip the shading altogether.
 //
 // Drawing order: the canvas is cut into groups by nextLayer() and setClip(). Groups are
-// drawn in order; inside a group, all boxes (boxes, discs, solid strokes) first, then
-// dashed strokes, then triangles, then glyphs, each kind in the order added. So a layer
-// costs at most four draw calls however many shapes and labels it has (a software
-// rasteriser pays ~0.1 ms per draw call), and text always sits on top of its layer.
+// drawn in order; inside a group, pixel rectangles first, then boxes (boxes, discs,
+// rings, solid strokes), then dashed strokes, then triangles, then glyphs, each kind in
+// the order added. So a layer costs at most five draw calls however many shapes and
+// labels it has, and text always sits on top of its layer.
+//
+// The software rasteriser (llvmpipe) pays per shaded pixel and per value handed from
+// vertex to fragment shader, so each kind passes only what its shader reads, quads
+// reach half a pixel beyond the shape (all the anti-aliased rim needs), and outlines are
+// a fill plus a ring of the same kind rather than a second colour in every box.
 
 #include <formsim/render/palette.hpp>
 
@@ -55,14 +61,19 @@ struct ClipRect {
   int x = 0, y = 0, width = 0, height = 0;  ///< px, top-left origin; width 0: no clip
 };
 
+/// How a shape is shaded: one shader program each, in the order they are drawn in a group.
+enum class ShapeKind : std::uint8_t { kPixelRect, kBox, kDash, kTriangle, kGlyph };
+inline constexpr int kShapeKinds = 5;
+
 /// One shape, as the renderer expands it into a quad.
 struct ShapeInstance {
   float geometry[4];  ///< centre x, y; half extent x, y (px)
-  float frame[4];     ///< axis cos, sin; radius or cap; outline width
-  float fill[4];      ///< straight RGBA
-  float aux[4];       ///< outline RGBA, or glyph uv rectangle
-  float kind[4];  ///< kind (0 box, 1 dashed stroke, 2 triangle, 3 glyph); dash, gap, dash phase at
-                  ///< x = 0
+  float frame[4];     ///< axis cos, sin; corner radius; ring width (boxes; 0: filled)
+  float aux[4];       ///< boxes: a hole x0, y0, x1, y1 in the shape's frame that no quad
+                      ///< covers (none if empty); dashed strokes: dash, gap, dash phase at
+                      ///< local x = 0; glyphs: texel rectangle x0, y0, x1, y1
+  std::uint8_t fill[4];  ///< straight RGBA8
+  ShapeKind kind;
 };
 
 class Canvas {
@@ -80,12 +91,21 @@ class Canvas {
   /// Later shapes are drawn over every shape added so far.
   void nextLayer();
 
-  /// A rectangle turned by `angle` rad about its centre, corners rounded by `radius`.
+  /// An axis-aligned rectangle on whole pixels (corners rounded to the nearest pixel
+  /// edge), not anti-aliased and not shaded: floors, bands and 1-px rules at a fraction of
+  /// a shaded shape's cost. Drawn under the shaded shapes of its group.
+  void pixelRect(Point min, Point max, Color fill);
+  /// A rectangle turned by `angle` rad about its centre, corners rounded by `radius`;
+  /// an outline lies inside the shape's edge.
   void box(Point centre, Point halfSize, float angle, float radius, Color fill, Color outline = {},
            float outlineWidth = 0.0f);
   /// An axis-aligned rectangle from its corners.
   void rect(Point min, Point max, Color fill, float radius = 0.0f, Color outline = {},
             float outlineWidth = 0.0f);
+  /// rect() for large panels: the flat middle is a pixel rectangle and only the rim is
+  /// shaded. That middle is drawn under the group's shaded shapes, so a panel should open
+  /// a layer of its own (nextLayer() before it, and before what goes on it).
+  void panel(Point min, Point max, Color fill, float radius, Color outline, float outlineWidth);
   void disc(Point centre, float radius, Color fill, Color outline = {}, float outlineWidth = 0.0f);
   /// A circle outline whose stroke is centred on `radius`.
   void ring(Point centre, float radius, float width, Color color);
@@ -106,7 +126,7 @@ class Canvas {
   struct Batch {
     std::size_t first = 0, count = 0;
     ClipRect clip;
-    int kind = 0;
+    ShapeKind kind = ShapeKind::kBox;
   };
   /// The drawing order (indices into instances()) and its draw calls.
   void drawOrder(std::vector<std::uint32_t>& order, std::vector<Batch>& batches) const;
@@ -114,6 +134,9 @@ class Canvas {
 
  private:
   void push(const ShapeInstance& shape) { instances_.push_back(shape); }
+  /// A rounded box, filled or (ringWidth > 0) hollow.
+  void pushBox(Point centre, Point half, float cosA, float sinA, float radius, float ringWidth,
+               Color fill);
   void glyphs(Point origin, std::string_view utf8, const TextStyle& style);
 
   FontAtlas* atlas_;

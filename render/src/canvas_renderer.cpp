@@ -7,39 +7,54 @@
 namespace formsim::render {
 namespace {
 
-// Shape kinds, as Canvas writes them in ShapeInstance::kind[0].
-enum Kind { kBox = 0, kDash = 1, kTriangle = 2, kGlyph = 3, kKinds = 4 };
-
+// Each kind passes on only what its fragment shader reads: llvmpipe pays for every value
+// handed to the fragment shader, at every pixel.
 constexpr const char* kVertexShader = R"(
 layout(location = 0) in vec2 position;
 layout(location = 1) in vec2 localIn;
 layout(location = 2) in vec4 shapeIn;
 layout(location = 3) in vec4 fillIn;
 layout(location = 4) in vec4 auxIn;
-layout(location = 5) in vec4 dashIn;
 uniform vec2 viewport;  // px
-out vec2 local;
-flat out vec4 shape;
 flat out vec4 fill;
-flat out vec4 aux;
-flat out vec4 dash;
+#if KIND != 0
+out vec2 local;
+#endif
+#if KIND >= 1 && KIND <= 3
+flat out vec4 shape;
+#endif
+#if KIND == 2
+flat out vec3 dash;
+#endif
 void main() {
   gl_Position = vec4(2.0 * position.x / viewport.x - 1.0, 1.0 - 2.0 * position.y / viewport.y, 0.0, 1.0);
-  local = localIn;
-  shape = shapeIn;
   fill = vec4(fillIn.rgb * fillIn.a, fillIn.a);  // premultiplied from here on
-  aux = auxIn;
-  dash = dashIn;
+#if KIND != 0
+  local = localIn;
+#endif
+#if KIND >= 1 && KIND <= 3
+  // A ring width of 0 means a filled shape: a ring too wide to have a hole.
+  shape = vec4(shapeIn.xyz, shapeIn.w > 0.0 ? shapeIn.w : 1e9);
+#endif
+#if KIND == 2
+  dash = auxIn.xyz;
+#endif
 }
 )";
 
 constexpr const char* kFragmentShader = R"(
-in vec2 local;
-flat in vec4 shape;
 flat in vec4 fill;
-flat in vec4 aux;
-flat in vec4 dash;
+#if KIND != 0
+in vec2 local;
+#endif
+#if KIND >= 1 && KIND <= 3
+flat in vec4 shape;
+#endif
+#if KIND == 2
+flat in vec3 dash;
+#endif
 uniform sampler2D atlas;
+uniform vec2 atlasScale;  // 1 / atlas size in texels
 out vec4 color;
 
 float boxDistance(vec2 p, vec2 ext, float r) {
@@ -47,48 +62,40 @@ float boxDistance(vec2 p, vec2 ext, float r) {
   return length(max(q, 0.0)) + min(max(q.x, q.y), 0.0) - r;
 }
 
-// Fill and outline from the signed distance (negative inside), one pixel of coverage ramp.
-void shade(float d, float outline) {
-  float outer = clamp(0.5 - d, 0.0, 1.0);
-  if (outer <= 0.0) discard;
-  if (outline > 0.0) {
-    vec4 stroke = vec4(aux.rgb * aux.a, aux.a);
-    color = mix(stroke, fill, clamp(0.5 - (d + outline), 0.0, 1.0)) * outer;
-  } else {
-    color = fill * outer;
-  }
-}
+// Coverage from the signed distance (negative inside): a one-pixel ramp across the edge.
+float coverage(float d) { return clamp(0.5 - d, 0.0, 1.0); }
 
 void main() {
-  vec2 ext = shape.xy;
 #if KIND == 0
-  // Rounded box; discs and round-capped strokes are rounded boxes whose radius is half
-  // their size.
-  shade(boxDistance(local, ext, shape.z), shape.w);
+  // Pixel rectangle: whole pixels, nothing to shade.
+  color = fill;
 #elif KIND == 1
-  // A stroke cut into dashes with round ends.
-  float d = boxDistance(local, ext, shape.z);
-  {
-    float hw = ext.y;
-    float period = dash.x + dash.y;
-    float core = max(dash.x - 2.0 * hw, 0.0);
-    float s = mod(local.x + dash.z - hw, period);
-    float along = s <= core ? 0.0 : min(s - core, period - s);
-    d = max(d, length(vec2(along, local.y)) - hw);
-  }
-  shade(d, shape.w);
+  // Rounded box; discs and round-capped strokes are rounded boxes whose radius is half
+  // their size, and a ring keeps only the band of width shape.w inside the edge.
+  float d = boxDistance(local, shape.xy, shape.z);
+  color = fill * coverage(max(d, -d - shape.w));
 #elif KIND == 2
+  // A stroke cut into dashes with round ends.
+  float d = boxDistance(local, shape.xy, shape.z);
+  float hw = shape.y;
+  float period = dash.x + dash.y;
+  float core = max(dash.x - 2.0 * hw, 0.0);
+  float s = mod(local.x + dash.z - hw, period);
+  float along = s <= core ? 0.0 : min(s - core, period - s);
+  color = fill * coverage(max(d, length(vec2(along, local.y)) - hw));
+#elif KIND == 3
   // Isosceles triangle, tip at (+ext.x, 0), base at x = -ext.x (Inigo Quilez's exact
   // distance, with the apex moved to the origin and the axis turned to +y).
+  vec2 ext = shape.xy;
   vec2 p = vec2(abs(local.y), ext.x - local.x);
   vec2 q = vec2(ext.y, 2.0 * ext.x);
   vec2 a = p - q * clamp(dot(p, q) / dot(q, q), 0.0, 1.0);
   vec2 b = p - q * vec2(clamp(p.x / q.x, 0.0, 1.0), 1.0);
   vec2 d = min(vec2(dot(a, a), -(p.x * q.y - p.y * q.x)), vec2(dot(b, b), -(p.y - q.y)));
-  shade(-sqrt(d.x) * sign(d.y), 0.0);
+  color = fill * coverage(-sqrt(d.x) * sign(d.y));
 #else
-  vec2 texel = mix(aux.xy, aux.zw, (local + ext) / (2.0 * ext));
-  color = fill * texture(atlas, texel / vec2(textureSize(atlas, 0))).r;
+  // Glyph: local is the atlas texel position.
+  color = fill * texture(atlas, local * atlasScale).r;
 #endif
 }
 )";
@@ -111,41 +118,68 @@ GLuint compile(const GlFunctions& gl, GLenum type, int kind, const char* body, s
   return shader;
 }
 
-void writeColor(std::uint8_t* out, const float* c) {
-  for (int k = 0; k < 4; ++k) {
-    const float v = std::clamp(c[k], 0.0f, 1.0f);
-    out[k] = static_cast<std::uint8_t>(std::lround(v * 255.0f));
-  }
-}
-
-/// The four corners of a shape's quad, with one pixel of padding for the anti-aliased
-/// rim (glyphs are exact).
-void expand(const ShapeInstance& s, CanvasRenderer::Vertex* out) {
-  const int kind = static_cast<int>(std::lround(s.kind[0]));
-  const float pad = kind == kGlyph ? 0.0f : 1.0f;
-  const float ex = s.geometry[2] + pad, ey = s.geometry[3] + pad;
+/// Appends the quad that covers [x0, x1] x [y0, y1] of shape `s`'s own frame.
+void appendQuad(const ShapeInstance& s, float x0, float y0, float x1, float y1,
+                std::vector<CanvasRenderer::Vertex>& out) {
   const float c = s.frame[0], sn = s.frame[1];
-  static constexpr float kCorners[4][2] = {{-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
   for (int v = 0; v < 4; ++v) {
-    CanvasRenderer::Vertex& o = out[v];
-    const float lx = kCorners[v][0] * ex, ly = kCorners[v][1] * ey;
+    CanvasRenderer::Vertex& o = out.emplace_back();
+    const bool right = (v & 1) != 0, bottom = (v & 2) != 0;
+    const float lx = right ? x1 : x0, ly = bottom ? y1 : y0;
     o.position[0] = s.geometry[0] + c * lx - sn * ly;
     o.position[1] = s.geometry[1] + sn * lx + c * ly;
-    o.local[0] = lx;
-    o.local[1] = ly;
+    if (s.kind == ShapeKind::kGlyph) {
+      // Glyphs look up the atlas at the texel under the pixel.
+      o.local[0] = right ? s.aux[2] : s.aux[0];
+      o.local[1] = bottom ? s.aux[3] : s.aux[1];
+    } else {
+      o.local[0] = lx;
+      o.local[1] = ly;
+    }
     o.shape[0] = s.geometry[2];
     o.shape[1] = s.geometry[3];
     o.shape[2] = s.frame[2];
     o.shape[3] = s.frame[3];
-    writeColor(o.fill, s.fill);
     for (int k = 0; k < 4; ++k) {
+      o.fill[k] = s.fill[k];
       o.aux[k] = s.aux[k];
     }
-    o.dash[0] = s.kind[1];
-    o.dash[1] = s.kind[2];
-    o.dash[2] = s.kind[3];
-    o.dash[3] = 0.0f;
   }
+}
+
+/// Appends the quads of one shape; returns how many. Shaded shapes reach half a pixel
+/// beyond their edge: every pixel centre with any coverage (distance < 0.5 px) lies
+/// inside. Pixel rectangles and glyphs are exact. A box with a hole is four bands around
+/// it: a large ring around the part no pixel of it covers, a panel's fill around the
+/// pixel rectangle that stands in for its middle.
+std::size_t expand(const ShapeInstance& s, std::vector<CanvasRenderer::Vertex>& out) {
+  const bool exact = s.kind == ShapeKind::kPixelRect || s.kind == ShapeKind::kGlyph;
+  const float pad = exact ? 0.0f : 0.5f;
+  const float ex = s.geometry[2] + pad, ey = s.geometry[3] + pad;
+  float hole[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+  if (s.kind == ShapeKind::kBox) {
+    std::copy(s.aux, s.aux + 4, hole);
+    if (s.frame[3] > 0.0f && hole[2] <= hole[0]) {
+      // Inside this margin from a ring's edge the distance is below -(width + 0.5).
+      const float margin = std::max(s.frame[2], s.frame[3] + 0.5f);
+      const float hx = s.geometry[2] - margin, hy = s.geometry[3] - margin;
+      if (hx > 8.0f && hy > 8.0f) {
+        hole[0] = -hx;
+        hole[1] = -hy;
+        hole[2] = hx;
+        hole[3] = hy;
+      }
+    }
+  }
+  if (hole[2] > hole[0] && hole[3] > hole[1]) {
+    appendQuad(s, -ex, -ey, ex, hole[1], out);
+    appendQuad(s, -ex, hole[3], ex, ey, out);
+    appendQuad(s, -ex, hole[1], hole[0], hole[3], out);
+    appendQuad(s, hole[2], hole[1], ex, hole[3], out);
+    return 4;
+  }
+  appendQuad(s, -ex, -ey, ex, ey, out);
+  return 1;
 }
 
 }  // namespace
@@ -156,7 +190,7 @@ bool CanvasRenderer::init(GlProcLoader loader, std::string& error) {
   if (!gl_.load(loader, error)) {
     return false;
   }
-  for (int kind = 0; kind < kKinds; ++kind) {
+  for (int kind = 0; kind < kShapeKinds; ++kind) {
     const GLuint vs = compile(gl_, GL_VERTEX_SHADER, kind, kVertexShader, error);
     const GLuint fs = vs != 0 ? compile(gl_, GL_FRAGMENT_SHADER, kind, kFragmentShader, error) : 0;
     if (fs == 0) {
@@ -184,6 +218,7 @@ bool CanvasRenderer::init(GlProcLoader loader, std::string& error) {
     }
     p.viewport = gl_.GetUniformLocation(p.id, "viewport");
     p.atlas = gl_.GetUniformLocation(p.id, "atlas");
+    p.atlasScale = gl_.GetUniformLocation(p.id, "atlasScale");
   }
 
   gl_.GenVertexArrays(1, &vao_);
@@ -203,13 +238,14 @@ bool CanvasRenderer::init(GlProcLoader loader, std::string& error) {
   attribute(2, 4, GL_FLOAT, GL_FALSE, offsetof(Vertex, shape));
   attribute(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(Vertex, fill));
   attribute(4, 4, GL_FLOAT, GL_FALSE, offsetof(Vertex, aux));
-  attribute(5, 4, GL_FLOAT, GL_FALSE, offsetof(Vertex, dash));
   gl_.BindVertexArray(0);
 
   gl_.GenTextures(1, &atlasTexture_);
   gl_.BindTexture(GL_TEXTURE_2D, atlasTexture_);
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  // Glyph quads sit on whole pixels, one texel each: nearest sampling is exact, and a
+  // software sampler does a quarter of the work of linear.
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   const unsigned char blank = 0;
@@ -289,10 +325,18 @@ void CanvasRenderer::render(const Canvas& canvas) {
   // This frame's vertices. The storage is reused, not orphaned: with a software
   // rasteriser a new multi-megabyte allocation per frame costs more than the wait.
   canvas.drawOrder(order_, batches_);
-  staging_.resize(order_.size() * 4);
-  for (std::size_t i = 0; i < order_.size(); ++i) {
-    expand(shapes[order_[i]], &staging_[i * 4]);
+  staging_.clear();
+  quadRanges_.clear();
+  for (const Canvas::Batch& batch : batches_) {
+    QuadRange range{staging_.size() / 4, 0, true};
+    for (std::size_t i = batch.first; i < batch.first + batch.count; ++i) {
+      const ShapeInstance& shape = shapes[order_[i]];
+      range.count += expand(shape, staging_);
+      range.opaque = range.opaque && shape.fill[3] == 255;
+    }
+    quadRanges_.push_back(range);
   }
+  const std::size_t quads = staging_.size() / 4;
   gl_.BindBuffer(GL_ARRAY_BUFFER, vertices_);
   const std::size_t bytes = staging_.size() * sizeof(Vertex);
   if (bytes > vertexCapacity_) {
@@ -302,8 +346,8 @@ void CanvasRenderer::render(const Canvas& canvas) {
   }
   gl_.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), staging_.data());
   // Quad q uses vertices 4q..4q+3; the index list only grows.
-  if (shapes.size() > quadIndexCapacity_) {
-    quadIndexCapacity_ = std::max<std::size_t>(shapes.size() * 2, 4096);
+  if (quads > quadIndexCapacity_) {
+    quadIndexCapacity_ = std::max<std::size_t>(quads * 2, 4096);
     std::vector<GLuint> index(quadIndexCapacity_ * 6);
     for (std::size_t q = 0; q < quadIndexCapacity_; ++q) {
       const GLuint v = static_cast<GLuint>(q * 4);
@@ -325,9 +369,16 @@ void CanvasRenderer::render(const Canvas& canvas) {
     if (p.atlas >= 0) {
       gl_.Uniform1i(p.atlas, 0);
     }
+    if (p.atlasScale >= 0) {
+      gl_.Uniform2f(p.atlasScale, 1.0f / static_cast<float>(std::max(atlasWidth_, 1)),
+                    1.0f / static_cast<float>(std::max(atlasHeight_, 1)));
+    }
   }
-  int current = -1;
-  for (const Canvas::Batch& batch : batches_) {
+  ShapeKind current = ShapeKind::kPixelRect;
+  bool bound = false, blending = true;
+  for (std::size_t b = 0; b < batches_.size(); ++b) {
+    const Canvas::Batch& batch = batches_[b];
+    const QuadRange& range = quadRanges_[b];
     if (batch.clip.width > 0) {
       gl_.Enable(GL_SCISSOR_TEST);
       // GL counts scissor rows from the bottom.
@@ -336,19 +387,28 @@ void CanvasRenderer::render(const Canvas& canvas) {
     } else {
       gl_.Disable(GL_SCISSOR_TEST);
     }
-    if (batch.kind != current) {
-      gl_.UseProgram(programs_[static_cast<std::size_t>(std::clamp(batch.kind, 0, kKinds - 1))].id);
+    if (!bound || batch.kind != current) {
+      gl_.UseProgram(programs_[static_cast<std::size_t>(batch.kind)].id);
       current = batch.kind;
+      bound = true;
+    }
+    // Opaque pixel rectangles cover whole pixels: they need no blending, which saves
+    // reading the framebuffer back.
+    const bool blend = !(batch.kind == ShapeKind::kPixelRect && range.opaque);
+    if (blend != blending) {
+      blend ? gl_.Enable(GL_BLEND) : gl_.Disable(GL_BLEND);
+      blending = blend;
     }
     // The explicit vertex range matters: without it llvmpipe transforms every vertex in
     // the buffer for each draw call.
-    const std::size_t start = batch.first, stop = batch.first + batch.count;
+    const std::size_t start = range.first, stop = range.first + range.count;
     gl_.DrawRangeElements(GL_TRIANGLES, static_cast<GLuint>(start * 4),
-                          static_cast<GLuint>(stop * 4 - 1), static_cast<GLsizei>(batch.count * 6),
+                          static_cast<GLuint>(stop * 4 - 1), static_cast<GLsizei>(range.count * 6),
                           GL_UNSIGNED_INT,
                           reinterpret_cast<const void*>(start * 6 * sizeof(GLuint)));
   }
   gl_.Disable(GL_SCISSOR_TEST);
+  gl_.Enable(GL_BLEND);
   gl_.BindVertexArray(0);
   gl_.UseProgram(0);
 }

@@ -4,11 +4,10 @@
 // signed distance, for analytic anti-aliasing; glyphs read the font atlas texture.
 //
 // Shaped for llvmpipe, the software rasteriser OSMesa uses: one program per shape kind
-// (rounded boxes, which also make discs and strokes; dashed strokes; triangles;
-// glyphs), so that no
-// fragment runs another kind's code; plain indexed triangles with an explicit vertex
-// range instead of instancing (llvmpipe runs an instanced draw one instance at a time);
-// and as few draw calls as the canvas's layers allow (each costs about 0.1 ms).
+// (pixel rectangles; rounded boxes, which also make discs, rings and strokes; dashed
+// strokes; triangles; glyphs), so that no fragment runs another kind's code; plain
+// indexed triangles with an explicit vertex range instead of instancing (llvmpipe runs
+// an instanced draw one instance at a time); and one draw call per kind and canvas group.
 
 #include "canvas.hpp"
 #include "gl_functions.hpp"
@@ -39,25 +38,30 @@ class CanvasRenderer {
   /// One corner of a shape's quad as the shaders read it.
   struct Vertex {
     float position[2];  ///< px
-    float local[2];     ///< px, in the shape's own frame
-    float shape[4];     ///< half extent x, y; corner radius; outline width
+    float local[2];     ///< px, in the shape's own frame; glyphs: atlas texel
+    float shape[4];     ///< half extent x, y; corner radius; ring width
     std::uint8_t fill[4];
-    float aux[4];   ///< outline colour, or glyph texel rectangle
-    float dash[4];  ///< dash, gap, phase at local x = 0, unused
+    float aux[4];  ///< dashed strokes: dash, gap, phase at local x = 0
   };
 
  private:
   struct Program {
     GLuint id = 0;
-    GLint viewport = -1, atlas = -1;
+    GLint viewport = -1, atlas = -1, atlasScale = -1;
   };
   void uploadAtlas(const FontAtlas& atlas);
 
   GlFunctions gl_;
-  std::array<Program, 4> programs_{};  // by shape kind: box, dashed stroke, triangle, glyph
+  std::array<Program, kShapeKinds> programs_{};  // by ShapeKind
   GLuint vao_ = 0, vertices_ = 0, indices_ = 0, atlasTexture_ = 0;
   std::size_t vertexCapacity_ = 0, quadIndexCapacity_ = 0;
+  /// Where each batch's quads lie in the vertex buffer (a shape may take several).
+  struct QuadRange {
+    std::size_t first = 0, count = 0;
+    bool opaque = true;  ///< every shape's fill has alpha 1
+  };
   std::vector<Vertex> staging_;
+  std::vector<QuadRange> quadRanges_;
   std::vector<std::uint32_t> order_;
   std::vector<Canvas::Batch> batches_;
   std::uint64_t atlasGeneration_ = 0;

@@ -101,7 +101,10 @@ void drawCard(Canvas& canvas, const Palette& palette, Point min, Point max, floa
   // The shadow shows only below the card, so only that strip is drawn.
   canvas.rect({min.x(), max.y() - 2.0f * radius}, max + Point(0.0f, 3.0f * ui), palette.cardShadow,
               radius + 2.0f * ui);
-  canvas.rect(min, max, palette.card, radius, palette.cardBorder, 1.0f);
+  // The card is a panel, which wants a layer to itself: one under it, one for what goes on it.
+  canvas.nextLayer();
+  canvas.panel(min, max, palette.card, radius, palette.cardBorder, 1.0f);
+  canvas.nextLayer();
 }
 
 void drawHud(SceneContext& s, const OverlayLayout& layout) {

@@ -39,7 +39,7 @@ void arrowAxis(Canvas& c, Point from, Point to, float width, float head, Color c
 
 void drawFloor(SceneContext& s) {
   // The canvas is cleared to the floor colour; only what lies outside the arena is
-  // painted, so a full-screen floor costs no shading at all.
+  // painted, in pixel rectangles, so the floor costs next to no shading at all.
   Canvas& c = s.canvas;
   const auto& world = s.snapshot.world;
   const Point a = s.px(world.boundsMin), b = s.px(world.boundsMax);
@@ -50,16 +50,16 @@ void drawFloor(SceneContext& s) {
               bottom = std::clamp(std::max(a.y(), b.y()), 0.0f, h);
   const Color outside = s.palette.background;
   if (top > 0.0f) {
-    c.rect({0.0f, 0.0f}, {w, top}, outside);
+    c.pixelRect({0.0f, 0.0f}, {w, top}, outside);
   }
   if (bottom < h) {
-    c.rect({0.0f, bottom}, {w, h}, outside);
+    c.pixelRect({0.0f, bottom}, {w, h}, outside);
   }
   if (left > 0.0f) {
-    c.rect({0.0f, top}, {left, bottom}, outside);
+    c.pixelRect({0.0f, top}, {left, bottom}, outside);
   }
   if (right < w) {
-    c.rect({right, top}, {w, bottom}, outside);
+    c.pixelRect({right, top}, {w, bottom}, outside);
   }
 }
 
@@ -88,20 +88,21 @@ void drawGrid(SceneContext& s) {
   }
   const Point pLo = s.px(lo), pHi = s.px(hi);
   const float top = pHi.y(), bottom = pLo.y(), left = pLo.x(), right = pHi.x();
-  const auto lines = [&](double step, Color color, float width) {
+  // One-pixel rules on whole pixels: crisp, and far cheaper than shaded strokes.
+  const auto lines = [&](double step, Color color) {
     for (double x : ticks(lo.x(), hi.x(), step)) {
-      const float px = std::round(s.px({x, 0.0}).x()) + 0.5f;
-      c.line({px, top}, {px, bottom}, {width, color, Cap::kButt});
+      const float px = std::round(s.px({x, 0.0}).x());
+      c.pixelRect({px, top}, {px + 1.0f, bottom}, color);
     }
     for (double y : ticks(lo.y(), hi.y(), step)) {
-      const float py = std::round(s.px({0.0, y}).y()) + 0.5f;
-      c.line({left, py}, {right, py}, {width, color, Cap::kButt});
+      const float py = std::round(s.px({0.0, y}).y());
+      c.pixelRect({left, py}, {right, py + 1.0f}, color);
     }
   };
   if (minor > 0.0) {
-    lines(minor, s.palette.gridMinor, 1.0f);
+    lines(minor, s.palette.gridMinor);
   }
-  lines(major, s.palette.gridMajor, 1.0f);
+  lines(major, s.palette.gridMajor);
 
   // Metre labels along the top and right edges, which the overlay cards leave free.
   const int decimals = decimalsFor(major);

@@ -18,7 +18,7 @@ void drawStripChart(SceneContext& s, const OverlayLayout& layout) {
   const float ui = s.ui;
   const auto& snap = s.snapshot;
   const auto& h = s.history;
-  drawCard(c, p, layout.chartMin, layout.chartMax, ui);
+  drawCard(c, p, layout.chartMin, layout.chartMax, ui);  // opens a layer for the chart
 
   const float pad = 12.0f * ui;
   const float top = layout.chartMin.y() + pad;
@@ -69,17 +69,17 @@ void drawStripChart(SceneContext& s, const OverlayLayout& layout) {
       continue;
     }
     const float xa = area.map(t0, 0).x(), xb = std::max(area.map(t1, 0).x(), xa + 1.5f);
-    c.rect({xa, area.top}, {xb, area.bottom}, p.faultShade);
+    c.pixelRect({xa, area.top}, {xb, area.bottom}, p.faultShade);
   }
 
   const TextStyle tickStyle{10.0f * ui, p.inkMuted, FontFace::kRegular, HAlign::kRight,
                             VAlign::kMiddle};
   const int yDecimals = decimalsFor(yStep);
   for (double v : ticks(0.0, yMax, yStep)) {
-    const float py = std::round(area.map(0, v).y()) + 0.5f;
-    c.line({area.left, py}, {area.right, py},
-           {1.0f, v == 0.0 ? p.cardBorder.mix(p.inkMuted, 0.3f) : p.gridMinor, Cap::kButt});
-    c.text({area.left - 6.0f * ui, py}, formatTick(v, yDecimals), tickStyle);
+    const float py = std::round(area.map(0, v).y());
+    c.pixelRect({area.left, py}, {area.right, py + 1.0f},
+                v == 0.0 ? p.cardBorder.mix(p.inkMuted, 0.3f) : p.gridMinor);
+    c.text({area.left - 6.0f * ui, py + 0.5f}, formatTick(v, yDecimals), tickStyle);
   }
   const double tStep = niceStep(tEnd / 5.0);
   TextStyle tStyle = tickStyle;

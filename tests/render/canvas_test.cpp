@@ -56,6 +56,118 @@ TEST_F(CanvasTest, EdgesAreAntialiased) {
   EXPECT_LE(partial, 3);
 }
 
+TEST_F(CanvasTest, PixelRectanglesCoverWholePixelsExactly) {
+  // Corners round to the nearest pixel edge: columns 10..30 and rows 21..39.
+  const Color ink = Color::hex(0x2A3442);
+  canvas_.pixelRect({10.4f, 20.6f}, {30.5f, 40.2f}, ink);
+  renderer_.render(canvas_);
+  const Image image = grab();
+  for (auto [x, y] : {std::pair{10, 21}, {30, 21}, {10, 39}, {30, 39}, {20, 30}}) {
+    EXPECT_EQ(testing::colourDistance(image, x, y, ink), 0) << x << "," << y;
+  }
+  for (auto [x, y] : {std::pair{9, 30}, {31, 30}, {20, 20}, {20, 40}}) {
+    EXPECT_EQ(testing::colourDistance(image, x, y, kWhite), 0) << x << "," << y;
+  }
+}
+
+TEST_F(CanvasTest, PixelRectanglesLieUnderTheShadedShapesOfTheirLayer) {
+  const Color red = Color::hex(0xD63B2F), ink = Color::hex(0x2A3442);
+  canvas_.disc({60, 60}, 20.0f, red);
+  canvas_.pixelRect({0, 55}, {320, 65}, ink);  // added later, drawn first in the layer
+  canvas_.nextLayer();
+  canvas_.pixelRect({0, 120}, {320, 130}, ink);
+  canvas_.disc({60, 125}, 20.0f, red);
+  canvas_.nextLayer();
+  canvas_.pixelRect({50, 120}, {70, 130}, kWhite);  // a later layer covers the disc
+  renderer_.render(canvas_);
+  const Image image = grab();
+  EXPECT_LE(testing::colourDistance(image, 60, 60, red), 1);
+  EXPECT_EQ(testing::colourDistance(image, 150, 60, ink), 0);
+  EXPECT_EQ(testing::colourDistance(image, 60, 125, kWhite), 0);
+  EXPECT_LE(testing::colourDistance(image, 60, 110, red), 1);
+}
+
+TEST_F(CanvasTest, OutlinesSitInsideTheEdgeWithNoSeamUnderThem) {
+  const Color fill = Color::hex(0xF2C94C), edge = Color::hex(0x1F5FBF);
+  canvas_.rect({40.3f, 30.3f}, {200.7f, 150.7f}, fill, 10.0f, edge, 3.0f);
+  canvas_.disc({260, 90}, 30.0f, fill, edge, 3.0f);
+  renderer_.render(canvas_);
+  const Image image = grab();
+  EXPECT_LE(testing::colourDistance(image, 120, 90, fill), 1);
+  EXPECT_LE(testing::colourDistance(image, 260, 90, fill), 1);
+  EXPECT_LE(testing::colourDistance(image, 42, 90, edge), 1);   // 1.7 px inside the left edge
+  EXPECT_LE(testing::colourDistance(image, 120, 32, edge), 1);  // and the top one
+  EXPECT_LE(testing::colourDistance(image, 231, 90, edge), 1);
+  EXPECT_EQ(testing::colourDistance(image, 38, 90, kWhite), 0);
+  // Across the inner edge of the outline, every pixel lies between the two colours: the
+  // white background does not show through where the fill meets the outline.
+  for (int x = 41; x < 50; ++x) {
+    for (int k = 0; k < 3; ++k) {
+      const int v = image.pixel(x, 90)[k];
+      EXPECT_LE(v, std::max(fill.byte(k), edge.byte(k)) + 1) << "x " << x;
+      EXPECT_GE(v + 1, std::min(fill.byte(k), edge.byte(k))) << "x " << x;
+    }
+  }
+}
+
+TEST_F(CanvasTest, RingsAreHollowAllRound) {
+  // A small ring is one quad, a large one four bands around its hole: both are hollow,
+  // and the large one is solid all along its band, with no crack where the bands meet.
+  const Color ink = Color::hex(0x2A3442);
+  canvas_.ring({40, 40}, 10.0f, 3.0f, ink);
+  canvas_.box({200, 90}, {80, 60}, 0.0f, 12.0f, Color{}, ink, 4.0f);
+  renderer_.render(canvas_);
+  const Image image = grab();
+  EXPECT_EQ(testing::colourDistance(image, 40, 40, kWhite), 0);
+  EXPECT_LE(testing::colourDistance(image, 50, 40, ink), 1);
+  EXPECT_EQ(testing::colourDistance(image, 200, 90, kWhite), 0);
+  for (int x = 135; x < 265; ++x) {  // the straight parts of the top and bottom bands
+    EXPECT_LE(testing::colourDistance(image, x, 32, ink), 1) << x;
+    EXPECT_LE(testing::colourDistance(image, x, 147, ink), 1) << x;
+  }
+  for (int y = 45; y < 135; ++y) {  // the left and right bands
+    EXPECT_LE(testing::colourDistance(image, 122, y, ink), 1) << y;
+    EXPECT_LE(testing::colourDistance(image, 277, y, ink), 1) << y;
+  }
+}
+
+TEST_F(CanvasTest, PanelsLookLikeTheRectangleTheyStandFor) {
+  // A translucent card with a border, as the overlays draw it, drawn both ways.
+  const Color card = Color::hex(0xFFFFFF, 0.94f), border = Color::hex(0xD9DEE5);
+  const auto draw = [&](bool asPanel) {
+    canvas_.reset(width_, height_, Color::hex(0x5B6B7F));
+    canvas_.nextLayer();
+    if (asPanel) {
+      canvas_.panel({20.5f, 20.5f}, {290.2f, 160.4f}, card, 8.0f, border, 1.0f);
+    } else {
+      canvas_.rect({20.5f, 20.5f}, {290.2f, 160.4f}, card, 8.0f, border, 1.0f);
+    }
+    renderer_.render(canvas_);
+    return grab();
+  };
+  const Image rect = draw(false), panel = draw(true);
+  int worst = 0;
+  for (std::size_t i = 0; i < rect.rgba.size(); ++i) {
+    worst = std::max(worst, std::abs(static_cast<int>(rect.rgba[i]) - panel.rgba[i]));
+  }
+  EXPECT_LE(worst, 1);  // the same pixels, to one 8-bit step of rounding
+}
+
+TEST_F(CanvasTest, DashedStrokesHaveGaps) {
+  const Color ink = Color::hex(0x2A3442);
+  canvas_.line({20, 90}, {300, 90}, {3.0f, ink, Cap::kButt, 10.0f, 10.0f});
+  renderer_.render(canvas_);
+  const Image image = grab();
+  int inked = 0, blank = 0;
+  for (int x = 30; x < 290; ++x) {
+    const int d = testing::colourDistance(image, x, 90, ink);
+    inked += d <= 1;
+    blank += testing::colourDistance(image, x, 90, kWhite) == 0;
+  }
+  EXPECT_GT(inked, 80);
+  EXPECT_GT(blank, 80);
+}
+
 TEST_F(CanvasTest, TextRendersInsideItsBox) {
   const Color ink = Color::hex(0x1E2631);
   const float width = canvas_.text({40, 100}, "Formation 1.23 cm", {20.0f, ink});

@@ -89,7 +89,7 @@ void SceneDrawer::draw(const engine::WorldSnapshot& snapshot, int width, int hei
   // text): the ground with its links and frames, the robots, their points and labels,
   // and the overlay cards.
   drawFloor(s);
-  drawGrid(s);
+  drawGrid(s, layout);
   drawObstacles(s);
   drawTrails(s);
   drawEdges(s);

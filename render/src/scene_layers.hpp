@@ -40,7 +40,8 @@ OverlayLayout overlayLayout(int width, int height, float ui, const DrawOptions& 
 
 // World layers (scene_world.cpp).
 void drawFloor(SceneContext& s);
-void drawGrid(SceneContext& s);
+/// Metre labels keep clear of the overlay cards in `layout`.
+void drawGrid(SceneContext& s, const OverlayLayout& layout);
 void drawObstacles(SceneContext& s);
 void drawTrails(SceneContext& s);
 void drawEdges(SceneContext& s);

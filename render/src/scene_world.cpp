@@ -63,7 +63,7 @@ void drawFloor(SceneContext& s) {
   }
 }
 
-void drawGrid(SceneContext& s) {
+void drawGrid(SceneContext& s, const OverlayLayout& layout) {
   if (!s.options.grid) {
     return;
   }
@@ -121,9 +121,11 @@ void drawGrid(SceneContext& s) {
     }
     c.text({px + 4.0f * s.ui, std::max(top, 0.0f) + inset}, formatTick(x, decimals) + " m", xStyle);
   }
+  // The strip chart's card sits in the bottom-right corner, over the label column.
+  const float lowest = layout.chart ? layout.chartMin.y() : static_cast<float>(c.height());
   for (double y : ticks(lo.y(), hi.y(), major)) {
     const float py = s.px({0.0, y}).y();
-    if (py < std::max(top, 0.0f) + 24.0f * s.ui) {
+    if (py < std::max(top, 0.0f) + 24.0f * s.ui || py > lowest) {
       continue;
     }
     c.text({std::min(right, static_cast<float>(c.width())) - inset, py - 3.0f * s.ui},

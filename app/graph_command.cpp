@@ -5,9 +5,9 @@
 #include "exit_codes.hpp"
 
 #include <formsim/engine/estimator_stability.hpp>
+#include <formsim/engine/spectrum.hpp>
 #include <formsim/scenarios/runner.hpp>
 
-#include <Eigen/Eigenvalues>
 
 #include <complex>
 #include <cstdio>
@@ -141,9 +141,9 @@ int printReport(const scenarios::ScenarioDef& s, double at) {
   // The tracking errors obey edot = -(L + Gamma) e; its spectrum gives the decay rates.
   Eigen::MatrixXd closedLoop = -engine::laplacian(view.control);
   for (int i = 0; i < n; ++i) closedLoop(i, i) -= def.robots[i].alpha;
-  Eigen::EigenSolver<Eigen::MatrixXd> solver(closedLoop, false);
+  const Eigen::VectorXcd modes = engine::eigenvalues(closedLoop);
   double slowest = -1e300;
-  for (Eigen::Index i = 0; i < solver.eigenvalues().size(); ++i) slowest = std::max(slowest, solver.eigenvalues()(i).real());
+  for (Eigen::Index i = 0; i < modes.size(); ++i) slowest = std::max(slowest, modes(i).real());
   std::printf("  tracking error decay: slowest mode of -(L + Gamma) has real part %.4g 1/s (%s)\n", slowest,
               slowest < 0 ? "stable" : "NOT stable");
   return reach.spanningTree ? kExitOk : kExitFailure;

@@ -5,6 +5,7 @@ add_library(formsim_engine STATIC
   src/formation_state.cpp
   src/random.cpp
   src/graph.cpp
+  src/spectrum.cpp
   src/trajectory.cpp
   src/robot_type.cpp
   src/simulation_def.cpp

@@ -1,6 +1,5 @@
 #include <formsim/engine/estimator_stability.hpp>
-
-#include <Eigen/Eigenvalues>
+#include <formsim/engine/spectrum.hpp>
 
 #include <algorithm>
 
@@ -57,8 +56,7 @@ std::optional<double> estimatorSpectralRadius(const Digraph& full, std::span<con
   a.topRightCorner(n, n) = period * mr;
   a.bottomLeftCorner(n, n) = mx;
   a.bottomRightCorner(n, n) = mr;
-  Eigen::EigenSolver<Eigen::MatrixXd> solver(a, /*computeEigenvectors=*/false);
-  return solver.eigenvalues().cwiseAbs().maxCoeff();
+  return eigenvalues(a).cwiseAbs().maxCoeff();
 }
 
 }  // namespace formsim::engine

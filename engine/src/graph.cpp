@@ -1,6 +1,6 @@
 #include <formsim/engine/graph.hpp>
+#include <formsim/engine/spectrum.hpp>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cassert>
 
@@ -102,11 +102,8 @@ Eigen::MatrixXd laplacian(const Digraph& graph) {
 
 std::vector<std::complex<double>> laplacianSpectrum(const Digraph& graph) {
   if (graph.nodeCount() == 0) return {};
-  Eigen::EigenSolver<Eigen::MatrixXd> solver(laplacian(graph), /*computeEigenvectors=*/false);
-  std::vector<std::complex<double>> values;
-  for (Eigen::Index i = 0; i < solver.eigenvalues().size(); ++i) {
-    values.push_back(solver.eigenvalues()(i));
-  }
+  const Eigen::VectorXcd spectrum = eigenvalues(laplacian(graph));
+  std::vector<std::complex<double>> values(spectrum.begin(), spectrum.end());
   std::sort(values.begin(), values.end(), [](const auto& a, const auto& b) {
     if (a.real() != b.real()) return a.real() < b.real();
     return a.imag() < b.imag();

@@ -1,10 +1,10 @@
 // The formation controller, paper eq. 4 (SPEC section 3).
 #include <formsim/engine/controller.hpp>
 #include <formsim/engine/graph.hpp>
+#include <formsim/engine/spectrum.hpp>
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -110,7 +110,7 @@ TEST(Controller, ClosedLoopMatrixHasEigenvaluesLeftOfMinusMinAlpha) {
       if (j != i) off += std::abs(m(i, j));
     EXPECT_LT(m(i, i) + off, 0.0);
   }
-  const Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::MatrixXd>(m, false).eigenvalues();
+  const Eigen::VectorXcd eig = eigenvalues(m);
   for (Eigen::Index k = 0; k < eig.size(); ++k) EXPECT_LE(eig(k).real(), -0.8 + 1e-12) << eig(k);
   // The Laplacian alone has its spectrum in the closed right half plane (Gershgorin again),
   // so with a uniform alpha the spectrum of -(L + alpha I) = -alpha - spec(L) is left of -alpha.

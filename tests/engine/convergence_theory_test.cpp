@@ -4,11 +4,11 @@
 // synchronous discrete rule: at sample k robot i uses (xi_j[k], xidot_j[k-1]).
 #include <formsim/engine/estimator.hpp>
 #include <formsim/engine/graph.hpp>
+#include <formsim/engine/spectrum.hpp>
 #include <formsim/engine/random.hpp>
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -207,7 +207,7 @@ TEST(ConvergenceTheory, IterationMatrixOfTheEngineHasSpectralRadiusOneMinusGamma
       m(n + i, col) = rate[i];
     }
   }
-  const Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::MatrixXd>(m, false).eigenvalues();
+  const Eigen::VectorXcd eig = eigenvalues(m);
   double radius = 0.0;
   for (Eigen::Index k = 0; k < eig.size(); ++k) {
     radius = std::max(radius, std::abs(eig(k)));

@@ -9,9 +9,6 @@ add_executable(formsim
   plot_command.cpp
 )
 target_link_libraries(formsim PRIVATE formsim_scenarios formsim_faults CLI11::CLI11)
-# CLI11 is header-only, and its header alone takes about 8 s to compile at -O3 in every
-# command's file; precompiled once, it takes a fraction of a second.
-target_precompile_headers(formsim PRIVATE <CLI/CLI.hpp>)
 target_compile_definitions(formsim PRIVATE FORMSIM_VERSION="${PROJECT_VERSION}")
 if(TARGET formsim_render)
   target_sources(formsim PRIVATE recording.cpp)

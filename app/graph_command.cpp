@@ -8,7 +8,6 @@
 #include <formsim/engine/spectrum.hpp>
 #include <formsim/scenarios/runner.hpp>
 
-
 #include <complex>
 #include <cstdio>
 #include <iostream>

@@ -27,6 +27,18 @@ ShapeInstance makeShape(ShapeKind kind, Point centre, Point half, float cosA, fl
   return s;
 }
 
+/// The fill of an outlined box: inset by half the outline, so that it reaches under the
+/// middle of the ring drawn over it and no seam of background shows between their soft
+/// edges.
+struct FillUnderOutline {
+  Point half;
+  float radius;
+};
+FillUnderOutline fillUnderOutline(Point half, float radius, float outlineWidth) {
+  const float inset = 0.5f * outlineWidth;
+  return {half - Point(inset, inset), std::max(radius - inset, 0.0f)};
+}
+
 }  // namespace
 
 void Canvas::reset(int width, int height, Color background) {
@@ -97,12 +109,9 @@ void Canvas::box(Point centre, Point halfSize, float angle, float radius, Color 
     pushBox(centre, halfSize, c, s, radius, 0.0f, outline);
     return;
   }
-  // The fill reaches under the middle of the ring, so no seam of background shows
-  // between their anti-aliased edges.
   if (fill.a > 0.0f) {
-    const float inset = 0.5f * w;
-    pushBox(centre, halfSize - Point(inset, inset), c, s, std::max(radius - inset, 0.0f), 0.0f,
-            fill);
+    const FillUnderOutline under = fillUnderOutline(halfSize, radius, w);
+    pushBox(centre, under.half, c, s, under.radius, 0.0f, fill);
   }
   pushBox(centre, halfSize, c, s, radius, w, outline);
 }
@@ -118,9 +127,7 @@ void Canvas::panel(Point min, Point max, Color fill, float radius, Color outline
   const bool outlined = outline.a > 0.0f && outlineWidth > 0.0f;
   const float w = outlined ? outlineWidth : 0.0f;
   radius = std::clamp(radius, 0.0f, std::min(half.x(), half.y()));
-  // The fill as rect() draws it: reaching under the middle of the outline.
-  const Point fillHalf = half - Point(0.5f * w, 0.5f * w);
-  const float fillRadius = std::max(radius - 0.5f * w, 0.0f);
+  const auto [fillHalf, fillRadius] = fillUnderOutline(half, radius, w);  // as rect() has it
   // The flat middle, on whole pixels and a pixel clear of the rounded corners and the
   // soft edge. The fill is shaded only around it: its quads leave exactly the middle's
   // pixels out, so every pixel is filled once.

@@ -242,8 +242,8 @@ bool CanvasRenderer::init(GlProcLoader loader, std::string& error) {
 
   gl_.GenTextures(1, &atlasTexture_);
   gl_.BindTexture(GL_TEXTURE_2D, atlasTexture_);
-  // Glyph quads sit on whole pixels, one texel each: nearest sampling is exact, and a
-  // software sampler does a quarter of the work of linear.
+  // Glyph quads sit on whole pixels, one texel each: nearest sampling is exact, and
+  // fetches one texel where linear fetches four.
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

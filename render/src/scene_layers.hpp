@@ -40,7 +40,7 @@ OverlayLayout overlayLayout(int width, int height, float ui, const DrawOptions& 
 
 // World layers (scene_world.cpp).
 void drawFloor(SceneContext& s);
-/// Metre labels keep clear of the overlay cards in `layout`.
+/// The metre labels on the right edge stop above the strip chart's card in `layout`.
 void drawGrid(SceneContext& s, const OverlayLayout& layout);
 void drawObstacles(SceneContext& s);
 void drawTrails(SceneContext& s);

@@ -3,7 +3,7 @@
 // tracking-error decay rates and the sampled estimator's spectral radius.
 //
 // One function in one translation unit on purpose: Eigen's general eigensolver takes
-// about 10 s to compile at -O3 in every file that instantiates it.
+// 10 to 15 s to compile at -O3 in every file that instantiates it.
 
 #include <Eigen/Core>
 

@@ -19,6 +19,14 @@ double radiusAlong(const OrientedBox& b, const Vec2& direction) {
   return b.half.x() * std::abs(b.axis.dot(direction)) + b.half.y() * std::abs(perpendicular(b.axis).dot(direction));
 }
 
+// Squared distance from a point outside the box to it (0 for a point inside).
+double squaredDistanceOutside(const Vec2& p, const OrientedBox& box) {
+  const Vec2 d = p - box.centre;
+  const double beyondX = std::max(std::abs(d.dot(box.axis)) - box.half.x(), 0.0);
+  const double beyondY = std::max(std::abs(d.dot(perpendicular(box.axis))) - box.half.y(), 0.0);
+  return beyondX * beyondX + beyondY * beyondY;
+}
+
 }  // namespace
 
 OrientedBox chassisBox(const Eigen::Vector3d& axlePose, double length, double width, double axleOffset) {
@@ -39,11 +47,13 @@ bool boxesOverlap(const OrientedBox& a, const OrientedBox& b) {
 
 double boxDistance(const OrientedBox& a, const OrientedBox& b) {
   if (boxesOverlap(a, b)) return 0.0;
-  // Two convex polygons that do not overlap are closest at a vertex of one of them.
-  double best = std::numeric_limits<double>::infinity();
-  for (const Vec2& p : corners(a)) best = std::min(best, signedDistance(p, b).distance);
-  for (const Vec2& p : corners(b)) best = std::min(best, signedDistance(p, a).distance);
-  return std::max(0.0, best);
+  // Two convex polygons that do not overlap are closest at a vertex of one of them, and
+  // no vertex lies inside the other box; squared distances, one root at the end (the
+  // root is monotonic and correctly rounded, so this is the least of the eight roots).
+  double best2 = std::numeric_limits<double>::infinity();
+  for (const Vec2& p : corners(a)) best2 = std::min(best2, squaredDistanceOutside(p, b));
+  for (const Vec2& p : corners(b)) best2 = std::min(best2, squaredDistanceOutside(p, a));
+  return std::sqrt(best2);
 }
 
 SignedDistance signedDistance(const Vec2& p, const OrientedBox& box) {

@@ -36,7 +36,7 @@ double ChassisProximity::nearestTo(std::size_t i) const {
   return best;
 }
 
-void ChassisProximity::measure(SampleRecord& record) {
+void ChassisProximity::measure(SampleRecord& record, RobotParallel& parallel) {
   const std::size_t n = record.robots.size();
   int present = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -52,11 +52,13 @@ void ChassisProximity::measure(SampleRecord& record) {
     grid_.build(centres_, absent_, std::max(4.0 * maxReach_, 0.5));
     team = std::numeric_limits<double>::infinity();
   }
+  parallel.forEach(n, [&](std::size_t i) {
+    const bool measured = !absent_[i] && present >= 2;
+    record.robots[i].nearestChassis = measured ? nearestTo(i) : std::numeric_limits<double>::quiet_NaN();
+  });
   for (std::size_t i = 0; i < n; ++i) {
-    RobotRecord& rec = record.robots[i];
-    rec.nearestChassis = std::numeric_limits<double>::quiet_NaN();
+    const RobotRecord& rec = record.robots[i];
     if (absent_[i] || present < 2) continue;
-    rec.nearestChassis = nearestTo(i);
     team = std::min(team, rec.nearestChassis);
     if (!(robotMin_[i] <= rec.nearestChassis)) robotMin_[i] = rec.nearestChassis;  // NaN: the first
   }

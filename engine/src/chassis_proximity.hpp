@@ -5,6 +5,7 @@
 
 #include "chassis_geometry.hpp"
 #include "neighbour_grid.hpp"
+#include "robot_parallel.hpp"
 
 #include <formsim/engine/records.hpp>
 #include <formsim/engine/simulation_def.hpp>
@@ -19,8 +20,9 @@ class ChassisProximity {
   explicit ChassisProximity(const std::vector<RobotDef>& robots);
 
   /// Reads each robot's true pose and `present` from `record`; writes its nearestChassis
-  /// and the team's minChassisDistance, and keeps the run's minima.
-  void measure(SampleRecord& record);
+  /// and the team's minChassisDistance, and keeps the run's minima. Robots' searches run
+  /// on `parallel`'s threads (each only reads the grid); the minima are taken in order.
+  void measure(SampleRecord& record, RobotParallel& parallel);
 
   /// m, the run's minimum; NaN before two chassis were ever in the world.
   double teamMinimum() const { return teamMin_; }

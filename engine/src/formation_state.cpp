@@ -21,6 +21,4 @@ Eigen::Matrix2d rotation(double angle) {
   return r;
 }
 
-Vec2 perpendicular(const Vec2& v) { return {-v.y(), v.x()}; }
-
 }  // namespace formsim::engine

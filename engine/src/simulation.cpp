@@ -282,7 +282,7 @@ void Simulation::State::recordSample() {
   team.formationError = pairCount > 0 ? pairSum / pairCount : 0.0;
   record.team = team;
   contacts.fillSample(record);  // contacts of the period before t
-  proximity.measure(record);    // the chassis' distances at t
+  proximity.measure(record, parallel);  // the chassis' distances at t
   if (team.liveRobots > 0) {
     for (Metric m : kAllMetrics) teamMetrics[static_cast<int>(m)].add(team.value(m), settled);
   }

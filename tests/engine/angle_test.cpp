@@ -21,6 +21,16 @@ TEST(WrapAngle, ResultIsInHalfOpenRangeAndEquivalent) {
   }
 }
 
+TEST(WrapAngle, ShortcutForAnglesInRangeIsTheGeneralFoldBitForBit) {
+  // wrapAngle returns an in-range angle untouched; the general fold must give the very
+  // same bits there, or digests would depend on which path ran.
+  for (double a = -4.0; a <= 4.0; a += 0.00731) EXPECT_EQ(wrapAngle(a), foldAngle(a)) << a;
+  for (double a : {kPi, -kPi, std::nextafter(kPi, 0.0), std::nextafter(-kPi, 0.0), std::nextafter(kPi, 4.0),
+                   std::nextafter(-kPi, -4.0), 0.0, -0.0, 1e-300}) {
+    EXPECT_EQ(wrapAngle(a), foldAngle(a)) << a;
+  }
+}
+
 TEST(WrapAngle, PlusPiStaysAndMinusPiFoldsOntoPlusPi) {
   EXPECT_EQ(wrapAngle(kPi), kPi);
   EXPECT_EQ(wrapAngle(-kPi), kPi);  // the half-open range excludes -pi

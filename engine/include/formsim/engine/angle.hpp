@@ -9,6 +9,12 @@ inline constexpr double kPi = std::numbers::pi;
 
 /// Wraps an angle to (-pi, pi]. Every difference of headings or of formation-state
 /// orientations goes through here (docs/spec.md, section 2), so +pi and -pi never disagree.
-double wrapAngle(double angle);
+/// An angle already in range (nearly every one) is returned as it is, which is exactly
+/// what the general fold gives it, without its division.
+double foldAngle(double angle);
+inline double wrapAngle(double angle) {
+  if (angle > -kPi && angle <= kPi) return angle;
+  return foldAngle(angle);
+}
 
 }  // namespace formsim::engine

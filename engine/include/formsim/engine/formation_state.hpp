@@ -20,6 +20,6 @@ FormationState wrapState(const FormationState& state);
 Eigen::Matrix2d rotation(double angle);
 
 /// S = [[0,-1],[1,0]]: rotation by +pi/2, so that d/dt R(theta) = thetadot * S R(theta).
-Vec2 perpendicular(const Vec2& v);
+inline Vec2 perpendicular(const Vec2& v) { return {-v.y(), v.x()}; }
 
 }  // namespace formsim::engine

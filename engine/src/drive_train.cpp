@@ -2,19 +2,44 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace formsim::engine {
 
 namespace {
 constexpr int kIterations = 4;  // sequential-impulse sweeps: 4 settle the two coupled wheels
 
-// Adds `delta` to an accumulated impulse clamped to [-limit, limit]; returns what was applied.
-double clampAccumulate(double& accumulated, double delta, double limit) {
-  const double next = std::clamp(accumulated + delta, -limit, limit);
-  const double applied = next - accumulated;
+// W values, one per robot of a batch, as a GCC/Clang vector: each operation acts on every
+// lane at once and is the same IEEE operation as on one double (there is no fused
+// multiply-add on either path), so a lane's bits are those of the robot solved alone.
+// (Spelled out per width: GCC does not apply vector_size to a type that depends on a
+// template parameter.)
+template <int W>
+struct Vector;
+template <>
+struct Vector<2> {
+  using Lanes = double __attribute__((vector_size(16)));
+  using Mask = std::int64_t __attribute__((vector_size(16)));
+};
+template <>
+struct Vector<4> {
+  using Lanes = double __attribute__((vector_size(32)));
+  using Mask = std::int64_t __attribute__((vector_size(32)));
+};
+
+// Adds the impulse `push` to an accumulated one clamped to [-limit, limit], and leaves in
+// `push` what was applied. The selects are std::clamp's comparisons, so NaN and signed
+// zeros fare alike. (Results by reference: a 4-lane vector is not returned by value in
+// the baseline x86-64 ABI.)
+template <typename Lanes>
+[[gnu::always_inline]] inline void clampAccumulate(Lanes& accumulated, Lanes& push, const Lanes& limit) {
+  const Lanes sum = accumulated + push;
+  const Lanes raised = sum < -limit ? -limit : sum;
+  const Lanes next = limit < raised ? limit : raised;
+  push = next - accumulated;
   accumulated = next;
-  return applied;
 }
+
 }  // namespace
 
 DriveTrainParams makeDriveTrainParams(const RobotTypeDef& type, double floorFriction,
@@ -45,81 +70,149 @@ DriveTrainParams makeDriveTrainParams(const RobotTypeDef& type, double floorFric
   return p;
 }
 
+namespace {
+
+// The sequential-impulse solve of up to W robots. Every lane's operations
+// are exactly those of one robot solved alone (a select keeps a value's bits, and scaling
+// by 1 leaves them as they are), so batching changes no result. Unused lanes repeat the
+// first robot and are not written back.
+template <int W>
+[[gnu::always_inline]] inline void solveLanes(const DriveTrainLane* lane, int count, double h, DriveResult* result) {
+  using Lanes = typename Vector<W>::Lanes;
+  using LaneMask = typename Vector<W>::Mask;
+  Lanes vx{}, vy{}, w{}, invMass{}, invInertia{}, radius{}, invWheelInertia{}, wheelInertia{}, axle{}, grip{},
+      grip2{}, rollingLimit{};
+  Lanes spin[2]{}, target[2]{}, motorLimit[2]{}, side[2]{}, rollingMass[2]{}, sidewaysMass[2]{};
+  LaneMask turns[2]{};  // a locked wheel neither resists, nor is driven, nor spins
+  double slip[2][W];
+  for (int l = 0; l < W; ++l) {
+    // Everything is solved in the chassis frame (x forward, y to the left), where the
+    // contact points are fixed: wheel k sits at (axleOffset, side_k).
+    const DriveTrainLane& in = lane[l < count ? l : 0];
+    const DriveTrainParams& p = *in.params;
+    const double c = in.cosHeading, s = in.sinHeading;
+    const Vec2& v = in.chassis.linear;
+    vx[l] = c * v.x() + s * v.y();
+    vy[l] = -s * v.x() + c * v.y();
+    w[l] = in.chassis.angular;
+    invMass[l] = p.invMass;
+    invInertia[l] = p.invInertia;
+    radius[l] = p.wheelRadius;
+    invWheelInertia[l] = p.invWheelInertia;
+    wheelInertia[l] = 1.0 / p.invWheelInertia;
+    axle[l] = p.axleOffset;
+    grip[l] = p.gripLimit * h;
+    grip2[l] = grip[l] * grip[l];
+    rollingLimit[l] = p.rollingLimit * h;
+    side[0][l] = p.halfBase;
+    side[1][l] = -p.halfBase;
+    const WheelDrive& drive = *in.drive;
+    for (int k = 0; k < 2; ++k) {
+      WheelState wheel = (*in.wheels)[k];
+      if (drive.locked[k]) {
+        wheel.spin = 0.0;
+        wheel.servoTarget = 0.0;
+      }
+      // The speed servo follows its set point with a first-order response and, like a
+      // real motor controller with integral action, holds that speed against any load
+      // the torque limit allows.
+      const double command = drive.gain[k] * drive.setPoint[k] / p.wheelRadius;
+      wheel.servoTarget += (command - wheel.servoTarget) * p.servoBlend;
+      if (l < count) (*in.wheels)[k] = wheel;
+      target[k][l] = drive.locked[k] ? 0.0 : wheel.servoTarget;
+      motorLimit[k][l] = p.torqueLimit * drive.gain[k] * h;
+      rollingMass[k][l] = drive.locked[k] ? p.lockedRollingMass[k] : p.rollingMass[k];
+      sidewaysMass[k][l] = p.sidewaysMass[k];
+      turns[k][l] = drive.locked[k] ? 0 : -1;
+      spin[k][l] = wheel.spin;
+      slip[k][l] = wheel.spin * p.wheelRadius - (vx[l] - w[l] * side[k][l]);
+    }
+  }
+  const Lanes vx0 = vx, vy0 = vy, w0 = w, one = Lanes{} + 1.0;
+  Lanes motor[2] = {}, rolling[2] = {}, longitudinal[2] = {}, sideways[2] = {};
+  for (int iteration = 0; iteration < kIterations; ++iteration) {
+    for (int k = 0; k < 2; ++k) {
+      // Rolling resistance, a bounded torque against the wheel's turning; then the motor,
+      // driving the wheel to its target speed within the torque limit. In this order the
+      // tyre sees the speed the motor holds, so there is no steady-state shortfall.
+      Lanes resistance = -spin[k] * wheelInertia;
+      clampAccumulate(rolling[k], resistance, rollingLimit);
+      const Lanes resisted = spin[k] + invWheelInertia * resistance;
+      Lanes drive = (target[k] - resisted) * wheelInertia;
+      clampAccumulate(motor[k], drive, motorLimit[k]);
+      const Lanes driven = resisted + invWheelInertia * drive;
+      const Lanes sp = turns[k] ? driven : spin[k];
+      // Tyre: remove the rolling slip and the sideways sliding, within the friction circle.
+      const Lanes contactX = vx - w * side[k];
+      const Lanes contactY = vy + w * axle;
+      Lanes nextLong = longitudinal[k] + (sp * radius - contactX) * rollingMass[k];
+      Lanes nextSide = sideways[k] - contactY * sidewaysMass[k];
+      const Lanes magnitude2 = nextLong * nextLong + nextSide * nextSide;
+      const LaneMask sliding = magnitude2 > grip2;
+      Lanes scale = one;
+      for (int l = 0; l < W; ++l) {
+        if (sliding[l]) scale[l] = grip[l] / std::sqrt(magnitude2[l]);  // roots only where needed
+      }
+      nextLong *= scale;
+      nextSide *= scale;
+      const Lanes dLong = nextLong - longitudinal[k];
+      const Lanes dSide = nextSide - sideways[k];
+      longitudinal[k] = nextLong;
+      sideways[k] = nextSide;
+      vx += invMass * dLong;
+      vy += invMass * dSide;
+      w += invInertia * (axle * dSide - side[k] * dLong);
+      spin[k] = turns[k] ? sp - radius * dLong * invWheelInertia : sp;
+    }
+  }
+  for (int l = 0; l < count; ++l) {
+    for (int k = 0; k < 2; ++k) {
+      WheelState& wheel = (*lane[l].wheels)[k];
+      wheel.spin = spin[k][l];
+      wheel.angle += wheel.spin * h;
+      result[l].slip[k] = slip[k][l];
+    }
+    const double c = lane[l].cosHeading, s = lane[l].sinHeading;
+    const double dvx = vx[l] - vx0[l], dvy = vy[l] - vy0[l];
+    result[l].linearImpulse = Vec2(c * dvx - s * dvy, s * dvx + c * dvy) / invMass[l];
+    result[l].angularImpulse = (w[l] - w0[l]) / invInertia[l];
+  }
+}
+
+// Four lanes in one AVX register where the processor has AVX2 (the same bits: AVX2 has no
+// fused multiply-add); two SSE2 halves everywhere else.
+#if defined(__x86_64__) && defined(__GNUC__)
+[[gnu::target("avx2")]] void solveFourLanes(const DriveTrainLane* lanes, int count, double h, DriveResult* results) {
+  solveLanes<4>(lanes, count, h, results);
+}
+bool hasFourLanes() { return __builtin_cpu_supports("avx2"); }
+#else
+void solveFourLanes(const DriveTrainLane*, int, double, DriveResult*) {}
+bool hasFourLanes() { return false; }
+#endif
+
+}  // namespace
+
 DriveResult solveDriveTrain(const DriveTrainParams& params, double cosHeading, double sinHeading,
                             const ChassisVelocity& chassis, std::array<WheelState, 2>& wheels,
                             const WheelDrive& drive, double physicsStep) {
-  // Everything is solved in the chassis frame (x forward, y to the left), where the
-  // contact points are fixed: wheel k sits at (axleOffset, side_k).
-  const double radius = params.wheelRadius;
-  const double h = physicsStep;
-  double vx = cosHeading * chassis.linear.x() + sinHeading * chassis.linear.y();
-  double vy = -sinHeading * chassis.linear.x() + cosHeading * chassis.linear.y();
-  double w = chassis.angular;
-  const double vx0 = vx, vy0 = vy, w0 = w;
-  const double a = params.axleOffset;
-  const std::array<double, 2> side{params.halfBase, -params.halfBase};
-
+  const DriveTrainLane lane{&params, cosHeading, sinHeading, chassis, &wheels, &drive};
   DriveResult result;
-  std::array<double, 2> target, motorLimit, motor{0.0, 0.0}, rolling{0.0, 0.0};
-  std::array<double, 2> longitudinal{0.0, 0.0}, sideways{0.0, 0.0};
-  for (int k = 0; k < 2; ++k) {
-    WheelState& wheel = wheels[k];
-    if (drive.locked[k]) {
-      wheel.spin = 0.0;
-      wheel.servoTarget = 0.0;
-    }
-    // The speed servo follows its set point with a first-order response and, like a real
-    // motor controller with integral action, holds that speed against any load the
-    // torque limit allows.
-    const double command = drive.gain[k] * drive.setPoint[k] / radius;
-    wheel.servoTarget += (command - wheel.servoTarget) * params.servoBlend;
-    target[k] = drive.locked[k] ? 0.0 : wheel.servoTarget;
-    motorLimit[k] = params.torqueLimit * drive.gain[k] * h;
-    result.slip[k] = wheel.spin * radius - (vx - w * side[k]);
-  }
-
-  const double gripLimit = params.gripLimit * h;
-  const double gripLimit2 = gripLimit * gripLimit;
-  const double rollingLimit = params.rollingLimit * h;
-  const double wheelInertia = 1.0 / params.invWheelInertia;
-  for (int iteration = 0; iteration < kIterations; ++iteration) {
-    for (int k = 0; k < 2; ++k) {
-      double& spin = wheels[k].spin;
-      const bool locked = drive.locked[k];
-      if (!locked) {
-        // Rolling resistance, a bounded torque against the wheel's turning; then the
-        // motor, driving the wheel to its target speed within the torque limit. In this
-        // order the tyre sees the speed the motor holds, so there is no steady-state shortfall.
-        spin += params.invWheelInertia * clampAccumulate(rolling[k], -spin * wheelInertia, rollingLimit);
-        spin += params.invWheelInertia * clampAccumulate(motor[k], (target[k] - spin) * wheelInertia, motorLimit[k]);
-      }
-      // Tyre: remove the rolling slip and the sideways sliding, within the friction circle.
-      const double contactX = vx - w * side[k];
-      const double contactY = vy + w * a;
-      const double rollingMass = locked ? params.lockedRollingMass[k] : params.rollingMass[k];
-      double nextLong = longitudinal[k] + (spin * radius - contactX) * rollingMass;
-      double nextSide = sideways[k] - contactY * params.sidewaysMass[k];
-      const double magnitude2 = nextLong * nextLong + nextSide * nextSide;
-      if (magnitude2 > gripLimit2) {
-        const double scale = gripLimit / std::sqrt(magnitude2);
-        nextLong *= scale;
-        nextSide *= scale;
-      }
-      const double dLong = nextLong - longitudinal[k];
-      const double dSide = nextSide - sideways[k];
-      longitudinal[k] = nextLong;
-      sideways[k] = nextSide;
-      vx += params.invMass * dLong;
-      vy += params.invMass * dSide;
-      w += params.invInertia * (a * dSide - side[k] * dLong);
-      if (!locked) spin -= radius * dLong * params.invWheelInertia;
-    }
-  }
-  for (auto& wheel : wheels) wheel.angle += wheel.spin * h;
-  const double dvx = vx - vx0, dvy = vy - vy0;
-  result.linearImpulse = Vec2(cosHeading * dvx - sinHeading * dvy, sinHeading * dvx + cosHeading * dvy) / params.invMass;
-  result.angularImpulse = (w - w0) / params.invInertia;
+  solveLanes<2>(&lane, 1, physicsStep, &result);
   return result;
+}
+
+LaneWidth widestLanes() {
+  static const LaneWidth widest = hasFourLanes() ? LaneWidth::kFour : LaneWidth::kTwo;
+  return widest;
+}
+
+void solveDriveTrains(const DriveTrainLane* lanes, int count, double physicsStep, DriveResult* results,
+                      LaneWidth width) {
+  if (width == LaneWidth::kFour && count > 0) return solveFourLanes(lanes, count, physicsStep, results);
+  for (int first = 0; first < count; first += 2) {
+    solveLanes<2>(lanes + first, std::min(2, count - first), physicsStep, results + first);
+  }
 }
 
 }  // namespace formsim::engine

@@ -65,4 +65,28 @@ DriveResult solveDriveTrain(const DriveTrainParams& params, double cosHeading, d
                             const ChassisVelocity& chassis, std::array<WheelState, 2>& wheels,
                             const WheelDrive& drive, double physicsStep);
 
+/// One robot's part of a batched solve: solveDriveTrain's arguments.
+struct DriveTrainLane {
+  const DriveTrainParams* params = nullptr;
+  double cosHeading = 1.0, sinHeading = 0.0;
+  ChassisVelocity chassis;
+  std::array<WheelState, 2>* wheels = nullptr;
+  const WheelDrive* drive = nullptr;
+};
+
+/// Robots solved together by solveDriveTrains.
+inline constexpr int kDriveTrainLanes = 4;
+
+/// How many robots one vector instruction serves: four with AVX2, two with SSE2 (every
+/// x86-64). Both give the same bits; the widest the processor has is the default.
+enum class LaneWidth { kTwo, kFour };
+LaneWidth widestLanes();
+
+/// solveDriveTrain for `count` (<= kDriveTrainLanes) robots at once, with the same
+/// arithmetic for each, so the same bits. One robot's sweeps are a chain of dependent
+/// operations; solving independent robots in the lanes of vector instructions does the
+/// work of several in the time of one.
+void solveDriveTrains(const DriveTrainLane* lanes, int count, double physicsStep, DriveResult* results,
+                      LaneWidth width = widestLanes());
+
 }  // namespace formsim::engine

@@ -347,31 +347,42 @@ void Simulation::State::broadcast() {
 }
 
 void Simulation::State::actuate() {
-  // Each robot pushes only its own body, so the robots' drive trains run in parallel;
-  // Box2D's step that follows stays on this thread.
+  // Each robot pushes only its own body, so the robots' drive trains run in parallel, a
+  // batch of neighbouring robots at a time; Box2D's step that follows stays on this thread.
   const double h = def.physicsStep;
-  parallel.forEach(robots.size(), [this, h](std::size_t i) {
-    RobotRuntime& r = robots[i];
-    if (!seams.robots[i].present) return;
-    b2Body* body = r.body;
-    const b2Vec2 v = body->GetLinearVelocity();
-    const b2Rot& q = body->GetTransform().q;
-    const ChassisVelocity chassis{{v.x, v.y}, body->GetAngularVelocity()};
-    // Modelled motors (section 7.4) take the commanded set point late and at a bounded rate.
-    WheelDrive shaped;
-    if (motorsModelled) {
-      shaped = r.wheelDrive;
-      shaped.setPoint = r.motor.setPointAt(static_cast<double>(step) * h, h);
+  const std::size_t n = robots.size(), lanes = kDriveTrainLanes;
+  parallel.forEach((n + lanes - 1) / lanes, [this, h, n, lanes](std::size_t batch) {
+    DriveTrainLane lane[kDriveTrainLanes];
+    WheelDrive shaped[kDriveTrainLanes];
+    std::size_t robot[kDriveTrainLanes];
+    int count = 0;
+    for (std::size_t i = batch * lanes; i < std::min(n, (batch + 1) * lanes); ++i) {
+      RobotRuntime& r = robots[i];
+      if (!seams.robots[i].present) continue;
+      const b2Vec2 v = r.body->GetLinearVelocity();
+      const b2Rot& q = r.body->GetTransform().q;
+      // Modelled motors (section 7.4) take the commanded set point late and at a bounded rate.
+      if (motorsModelled) {
+        shaped[count] = r.wheelDrive;
+        shaped[count].setPoint = r.motor.setPointAt(static_cast<double>(step) * h, h);
+      }
+      lane[count] = {&r.drive, q.c, q.s, {{v.x, v.y}, r.body->GetAngularVelocity()}, &r.wheels,
+                     motorsModelled ? &shaped[count] : &r.wheelDrive};
+      robot[count++] = i;
     }
-    const DriveResult result =
-        solveDriveTrain(r.drive, q.c, q.s, chassis, r.wheels, motorsModelled ? shaped : r.wheelDrive, h);
-    r.slip = result.slip;
-    if (result.linearImpulse.squaredNorm() > 0.0 || result.angularImpulse != 0.0) {
-      body->ApplyLinearImpulseToCenter(
-          b2Vec2(static_cast<float>(result.linearImpulse.x()), static_cast<float>(result.linearImpulse.y())), true);
-      body->ApplyAngularImpulse(static_cast<float>(result.angularImpulse), true);
-    }
+    DriveResult result[kDriveTrainLanes];
+    solveDriveTrains(lane, count, h, result);
+    for (int l = 0; l < count; ++l) applyDrive(robots[robot[l]], result[l]);
   });
+}
+
+void Simulation::State::applyDrive(RobotRuntime& r, const DriveResult& result) {
+  r.slip = result.slip;
+  if (result.linearImpulse.squaredNorm() > 0.0 || result.angularImpulse != 0.0) {
+    r.body->ApplyLinearImpulseToCenter(
+        b2Vec2(static_cast<float>(result.linearImpulse.x()), static_cast<float>(result.linearImpulse.y())), true);
+    r.body->ApplyAngularImpulse(static_cast<float>(result.angularImpulse), true);
+  }
 }
 
 const SimulationDef& Simulation::def() const { return state_->def; }

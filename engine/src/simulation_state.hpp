@@ -137,6 +137,8 @@ struct Simulation::State {
   bool stopIfNotFinite();
   void broadcast();
   void actuate();
+  /// A drive train's impulses on its chassis.
+  static void applyDrive(RobotRuntime& r, const DriveResult& result);
   /// One Box2D step, then the contact events of that step.
   void stepPhysics();
   /// Every robot's true hand point and velocity, as the safety layer senses them now.

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 using namespace formsim::engine;
 
@@ -273,4 +274,59 @@ TEST(DriveTrain, SimulationRobotCreepsAtAFrozenSlowSetPoint) {
   sim.run();
   EXPECT_NEAR(sim.lastRecord().robots[0].pose.x() - (-0.15), 0.05, 0.002);
   EXPECT_NEAR(sim.lastRecord().robots[0].pose.y(), 0.0, 1e-4);
+}
+
+TEST(DriveTrain, BatchedSolveGivesEachRobotItsOwnSolveBitForBit) {
+  std::printf("vector path here: %s\n", widestLanes() == LaneWidth::kFour ? "four lanes (AVX2)" : "two lanes");
+  // Four robots unlike each other (two floors, a locked wheel, a saturating launch, a
+  // sideways slide), stepped 200 times alone and as one batch: the same bits throughout.
+  const DriveTrainParams grippy = makeDriveTrainParams(amigoBotType(), 0.8, 9.81, kH);
+  const DriveTrainParams icy = makeDriveTrainParams(amigoBotType(), 0.1, 9.81, kH);
+  std::array<const DriveTrainParams*, kDriveTrainLanes> params{&grippy, &icy, &grippy, &icy};
+  std::array<WheelDrive, kDriveTrainLanes> drive{both(0.3), both(0.75), both(0.2), both(-0.4)};
+  drive[2].locked = {true, false};
+  drive[3].gain = {0.5, 1.0};
+  std::array<std::array<WheelState, 2>, kDriveTrainLanes> alone{}, batched{};
+  std::array<ChassisVelocity, kDriveTrainLanes> velocity{};
+  velocity[3].linear = Vec2(0.1, 0.35);  // sliding sideways
+  velocity[1].angular = 0.8;
+  for (int step = 0; step < 200; ++step) {
+    std::array<DriveTrainLane, kDriveTrainLanes> lanes;
+    std::array<DriveResult, kDriveTrainLanes> together;
+    const double heading = 0.01 * step;
+    for (int l = 0; l < kDriveTrainLanes; ++l) {
+      lanes[l] = {params[l], std::cos(heading + l), std::sin(heading + l), velocity[l], &batched[l], &drive[l]};
+    }
+    // The vector path this processor takes (four lanes with AVX2), and the two-lane one
+    // every x86-64 has, each against the robot solved alone.
+    std::array<DriveResult, kDriveTrainLanes> paired;
+    std::array<std::array<WheelState, 2>, kDriveTrainLanes> pairedWheels = batched;
+    std::array<DriveTrainLane, kDriveTrainLanes> pairedLanes = lanes;
+    for (int l = 0; l < kDriveTrainLanes; ++l) pairedLanes[l].wheels = &pairedWheels[l];
+    solveDriveTrains(pairedLanes.data(), kDriveTrainLanes, kH, paired.data(), LaneWidth::kTwo);
+    solveDriveTrains(lanes.data(), kDriveTrainLanes, kH, together.data());
+    for (int l = 0; l < kDriveTrainLanes; ++l) {
+      ASSERT_EQ(paired[l].linearImpulse, together[l].linearImpulse) << step << " " << l;
+      ASSERT_EQ(paired[l].angularImpulse, together[l].angularImpulse) << step << " " << l;
+      ASSERT_EQ(pairedWheels[l][0].spin, batched[l][0].spin) << step << " " << l;
+    }
+    for (int l = 0; l < kDriveTrainLanes; ++l) {
+      const DriveResult one =
+          solveDriveTrain(*params[l], std::cos(heading + l), std::sin(heading + l), velocity[l], alone[l], drive[l], kH);
+      ASSERT_EQ(one.linearImpulse.x(), together[l].linearImpulse.x()) << step << " " << l;
+      ASSERT_EQ(one.linearImpulse.y(), together[l].linearImpulse.y()) << step << " " << l;
+      ASSERT_EQ(one.angularImpulse, together[l].angularImpulse) << step << " " << l;
+      ASSERT_EQ(one.slip, together[l].slip) << step << " " << l;
+      for (int k = 0; k < 2; ++k) {
+        ASSERT_EQ(alone[l][k].spin, batched[l][k].spin);
+        ASSERT_EQ(alone[l][k].angle, batched[l][k].angle);
+        ASSERT_EQ(alone[l][k].servoTarget, batched[l][k].servoTarget);
+      }
+      velocity[l].linear += params[l]->invMass * one.linearImpulse;
+      velocity[l].angular += params[l]->invInertia * one.angularImpulse;
+    }
+  }
+  // The batch did work: the launch on ice slipped, the locked wheel stayed put.
+  EXPECT_EQ(batched[2][0].spin, 0.0);
+  EXPECT_GT(std::abs(batched[1][0].spin * icy.wheelRadius - velocity[1].linear.norm()), 0.0);
 }

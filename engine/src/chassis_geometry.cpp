@@ -56,6 +56,14 @@ double boxDistance(const OrientedBox& a, const OrientedBox& b) {
   return std::sqrt(best2);
 }
 
+double separationAlongCentres(const OrientedBox& a, const OrientedBox& b) {
+  const Vec2 gap = b.centre - a.centre;
+  const double distance = gap.norm();
+  if (distance == 0.0) return -std::numeric_limits<double>::infinity();
+  const Vec2 direction = gap / distance;
+  return distance - radiusAlong(a, direction) - radiusAlong(b, direction);
+}
+
 SignedDistance signedDistance(const Vec2& p, const OrientedBox& box) {
   const Vec2 side = perpendicular(box.axis);
   const Vec2 d = p - box.centre;

@@ -28,6 +28,11 @@ bool boxesOverlap(const OrientedBox& a, const OrientedBox& b);
 /// The distance between the outlines of two boxes; 0 when they overlap.
 double boxDistance(const OrientedBox& a, const OrientedBox& b);
 
+/// How far apart the boxes' shadows are on the line through their centres (negative when
+/// the shadows overlap): a lower bound on boxDistance, and for boxes side by side a much
+/// closer one than the distance of their circumcircles.
+double separationAlongCentres(const OrientedBox& a, const OrientedBox& b);
+
 /// Signed distance from a point to a shape (negative inside), and the unit outward
 /// direction in which it grows fastest there.
 struct SignedDistance {

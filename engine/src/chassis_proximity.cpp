@@ -5,6 +5,10 @@
 
 namespace formsim::engine {
 
+namespace {
+constexpr double kBoundMargin = 1e-6;  // m, far above the rounding of a bound in metres
+}  // namespace
+
 ChassisProximity::ChassisProximity(const std::vector<RobotDef>& robots) {
   for (const RobotDef& r : robots) {
     length_.push_back(r.type.length);
@@ -28,8 +32,13 @@ double ChassisProximity::nearestTo(std::size_t i) const {
       [&](int other) {
         const auto j = static_cast<std::size_t>(other);
         if (j == i) return;
-        // The centres' distance less both reaches is a lower bound: most pairs stop here.
+        // Two lower bounds, cheap then closer: the centres' distance less both reaches
+        // (most pairs stop here), then the boxes' separation along the line between
+        // them. The second is kept a margin above rounding, so that a pair whose exact
+        // distance ties the best so far is still measured and the minimum's bits do not
+        // depend on the order of the search.
         if ((centres_[j] - centres_[i]).norm() - reach - reach_[j] >= best) return;
+        if (separationAlongCentres(boxes_[i], boxes_[j]) - kBoundMargin >= best) return;
         best = std::min(best, boxDistance(boxes_[i], boxes_[j]));
       },
       [&](double bound) { return bound - reach - maxReach_ >= best; });

@@ -40,6 +40,7 @@ void ContactLog::BeginContact(b2Contact* contact) {
   BodyTag a, b;
   if (!classify(contact, a, b)) return;
   begun_.push_back({contact, a, b});
+  begunSortedStale_ = true;
   ++touching_;
   ++now_[static_cast<std::size_t>(a.index)].touching;
   if (b.robot) ++now_[static_cast<std::size_t>(b.index)].touching;
@@ -54,17 +55,39 @@ void ContactLog::EndContact(b2Contact* contact) {
   assert(touching_ >= 0);
   // A contact that ends in the step it began in (a graze) keeps its event; its pointer
   // may be reused by Box2D, so it must not collect another contact's impulse.
-  for (Begun& begun : begun_)
-    if (begun.contact == contact) begun.contact = nullptr;
+  if (Begun* begun = findBegun(contact, false)) {
+    begun->contact = nullptr;
+    begunSortedStale_ = true;
+  }
+}
+
+ContactLog::Begun* ContactLog::findBegun(const b2Contact* contact, bool sortWhenStale) {
+  if (begun_.empty()) return nullptr;
+  if (begunSortedStale_ && !sortWhenStale) {
+    // Box2D reports ends between beginnings while it updates contacts: a scan, so the
+    // sorted copy is rebuilt once per step, when the solver's calls start.
+    for (Begun& begun : begun_)
+      if (begun.contact == contact) return &begun;
+    return nullptr;
+  }
+  if (begunSortedStale_) {
+    // Only live entries: a pointer Box2D reused belongs to the newer contact alone.
+    begunSorted_.clear();
+    for (std::size_t k = 0; k < begun_.size(); ++k)
+      if (begun_[k].contact) begunSorted_.emplace_back(begun_[k].contact, k);
+    std::sort(begunSorted_.begin(), begunSorted_.end());
+    begunSortedStale_ = false;
+  }
+  const auto found = std::lower_bound(begunSorted_.begin(), begunSorted_.end(), std::pair{contact, std::size_t{0}});
+  if (found == begunSorted_.end() || found->first != contact) return nullptr;
+  return &begun_[found->second];
 }
 
 void ContactLog::PostSolve(b2Contact* contact, const b2ContactImpulse* impulse) {
-  // Called for every touching contact every step: only the ones that began in this step
-  // are looked for, and there are few of them.
-  for (Begun& begun : begun_) {
-    if (begun.contact != contact) continue;
-    for (int k = 0; k < impulse->count; ++k) begun.impulse += impulse->normalImpulses[k];
-    return;
+  // Called for every touching contact every step; only the ones that began in this step
+  // collect their impulse.
+  if (Begun* begun = findBegun(contact, true)) {
+    for (int k = 0; k < impulse->count; ++k) begun->impulse += impulse->normalImpulses[k];
   }
 }
 
@@ -100,6 +123,8 @@ void ContactLog::afterStep(double t, std::int64_t sample, double physicsStep, st
     events.push_back(std::move(event));
   }
   begun_.clear();
+  begunSorted_.clear();
+  begunSortedStale_ = false;
   if (touching_ == 0) return;
   team_.contactTime += physicsStep;
   teamTime_ += physicsStep;

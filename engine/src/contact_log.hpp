@@ -55,8 +55,15 @@ class ContactLog : public b2ContactListener {
   static bool classify(b2Contact* contact, BodyTag& a, BodyTag& b);
   void noteStart(int robot, double t);
 
+  // The entry of begun_ for a contact that began in this step, or null. Every touching
+  // contact asks every step (PostSolve), so that is a binary search in a sorted copy of
+  // their pointers, rebuilt when it is stale and `sortWhenStale`.
+  Begun* findBegun(const b2Contact* contact, bool sortWhenStale);
+
   std::vector<int> ids_;
   std::vector<Begun> begun_;  // in Box2D's callback order, which is deterministic
+  std::vector<std::pair<const b2Contact*, std::size_t>> begunSorted_;  // (contact, index in begun_)
+  bool begunSortedStale_ = false;
   std::vector<PerRobot> now_;
   std::vector<ContactSummary> robots_;
   ContactSummary team_;

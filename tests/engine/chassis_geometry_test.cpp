@@ -73,6 +73,25 @@ TEST(ChassisGeometry, BoxDistanceAgreesWithBox2D) {
   EXPECT_LT(apart, 1900);  // both overlapping and separate pairs were tried
 }
 
+TEST(ChassisGeometry, SeparationAlongCentresIsALowerBoundAndExactSideBySide) {
+  // Side by side along an axis, the shadows' gap is the distance itself: 2 - 0.5 - 0.5.
+  const OrientedBox a{{0.0, 0.0}, {1.0, 0.0}, {0.5, 0.25}};
+  EXPECT_NEAR(separationAlongCentres(a, {{2.0, 0.0}, {1.0, 0.0}, {0.5, 0.25}}), 1.0, 1e-12);
+  EXPECT_LT(separationAlongCentres(a, a), 0.0);  // the same centre: no bound at all
+  Random random = Random::stream(4, StreamPurpose::kSensorNoise, 2);
+  for (int trial = 0; trial < 2000; ++trial) {
+    auto box = [&]() {
+      const double angle = random.uniform(-kPi, kPi);
+      return OrientedBox{{random.uniform(-2.0, 2.0), random.uniform(-2.0, 2.0)},
+                         {std::cos(angle), std::sin(angle)},
+                         {random.uniform(0.05, 0.4), random.uniform(0.05, 0.4)}};
+    };
+    const OrientedBox p = box(), q = box();
+    EXPECT_LE(separationAlongCentres(p, q), boxDistance(p, q) + 1e-12) << "trial " << trial;
+    EXPECT_GE(separationAlongCentres(p, q), (q.centre - p.centre).norm() - circumradius(p) - circumradius(q) - 1e-12);
+  }
+}
+
 TEST(ChassisGeometry, SignedDistanceOutsideInsideAndToCircles) {
   const OrientedBox b{{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.5}};
   SignedDistance s = signedDistance({3.0, 0.0}, b);

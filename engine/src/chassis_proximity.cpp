@@ -58,7 +58,9 @@ void ChassisProximity::measure(SampleRecord& record, RobotParallel& parallel) {
   }
   double team = std::numeric_limits<double>::quiet_NaN();
   if (present >= 2) {
-    grid_.build(centres_, absent_, std::max(4.0 * maxReach_, 0.5));
+    // About a cell per chassis: a nearest-neighbour search then stops a ring or two out
+    // in a spread team, instead of crossing rings of empty cells.
+    grid_.build(centres_, absent_, std::max(4.0 * maxReach_, 0.5), 1.0);
     team = std::numeric_limits<double>::infinity();
   }
   parallel.forEach(n, [&](std::size_t i) {

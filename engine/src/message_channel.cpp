@@ -10,7 +10,7 @@ namespace formsim::engine {
 MessageChannels::Graph MessageChannels::makeGraph(const Digraph& graph, int kind, std::uint64_t seed) {
   Graph g;
   const int n = graph.nodeCount();
-  g.outLinks.resize(static_cast<std::size_t>(n));
+  std::vector<std::vector<int>> outLinks(static_cast<std::size_t>(n));
   g.firstInLink.reserve(static_cast<std::size_t>(n) + 1);
   const auto count = static_cast<std::uint64_t>(n);
   for (int to = 0; to < n; ++to) {
@@ -18,12 +18,18 @@ MessageChannels::Graph MessageChannels::makeGraph(const Digraph& graph, int kind
     for (const Edge& e : graph.inEdges(to)) {
       const std::uint64_t index = (static_cast<std::uint64_t>(kind) * count + static_cast<std::uint64_t>(e.from)) * count +
                                   static_cast<std::uint64_t>(to);
-      g.outLinks[e.from].push_back(static_cast<int>(g.links.size()));
+      outLinks[e.from].push_back(static_cast<int>(g.links.size()));
       g.links.emplace_back();
       g.random.push_back(Random::stream(seed, StreamPurpose::kMessageDelivery, index));
     }
   }
   g.firstInLink.push_back(static_cast<int>(g.links.size()));
+  // Every sender's links in one array (in the order above), so a send reads one run of it.
+  for (const std::vector<int>& links : outLinks) {
+    g.firstOutLink.push_back(static_cast<int>(g.outLinks.size()));
+    g.outLinks.insert(g.outLinks.end(), links.begin(), links.end());
+  }
+  g.firstOutLink.push_back(static_cast<int>(g.outLinks.size()));
   return g;
 }
 
@@ -33,18 +39,16 @@ MessageChannels::MessageChannels(const Digraph& estimation, const Digraph& contr
 
 void MessageChannels::holdInitial(std::span<const RobotMessage> initial, const Seams& seams) {
   for (Graph* g : {&estimation_, &control_}) {
-    for (std::size_t from = 0; from < g->outLinks.size(); ++from) {
+    for (std::size_t from = 0; from + 1 < g->firstOutLink.size(); ++from) {
       if (!seams.robots[from].present) continue;
-      for (const int e : g->outLinks[from]) {
-        g->links[e].queue.insert(g->links[e].queue.begin(), InFlight{-1.0, initial[from]});
-      }
+      for (const int e : g->outLinksOf(static_cast<int>(from))) g->links[e].queue.push_front(InFlight{-1.0, initial[from]});
     }
   }
 }
 
 void MessageChannels::sendOn(Graph& graph, std::span<const LinkSeam> seams, int sender, double t,
                              const RobotMessage& message) {
-  for (const int e : graph.outLinks[sender]) {
+  for (const int e : graph.outLinksOf(sender)) {
     const LinkSeam& seam = seams[e];
     if (!seam.up || seam.lostNow) continue;
     Random& random = graph.random[e];
@@ -93,7 +97,7 @@ void MessageChannels::deliverOn(Graph& graph, std::span<const LinkSeam> seams, i
     if (arrived == queue.size()) {
       queue.clear();
     } else {
-      std::erase_if(queue, [t](const InFlight& m) { return m.arrival < t; });
+      queue.eraseIf([t](const InFlight& m) { return m.arrival < t; });
     }
   }
 }

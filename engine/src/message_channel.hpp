@@ -7,6 +7,7 @@
 // and is dropped, unless a fault allows reordering (LinkSeam::reorder), as in lock-step.
 
 #include "communication.hpp"
+#include "flight_queue.hpp"
 
 #include <formsim/engine/execution_def.hpp>
 #include <formsim/engine/graph.hpp>
@@ -14,6 +15,7 @@
 #include <formsim/engine/seams.hpp>
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace formsim::engine {
@@ -49,14 +51,20 @@ class MessageChannels {
     RobotMessage message;
   };
   struct Link {
-    std::vector<InFlight> queue;  // in send order; short (about latency / T messages)
-    bool delivered = false;       // false until the link has delivered its first message
+    FlightQueue<InFlight, 2> queue;  // in send order; short (about latency / T messages)
+    bool delivered = false;          // false until the link has delivered its first message
   };
   struct Graph {
-    std::vector<Link> links;                 // in Digraph::edges() order
-    std::vector<Random> random;              // per link, apart: only sending reads them
-    std::vector<std::vector<int>> outLinks;  // per sender, its links
-    std::vector<int> firstInLink;            // per receiver, then one past the end
+    std::vector<Link> links;         // in Digraph::edges() order
+    std::vector<Random> random;      // per link, apart: only sending reads them
+    std::vector<int> outLinks;       // every sender's links, sender by sender
+    std::vector<int> firstOutLink;   // per sender, where its links start; then the end
+    std::vector<int> firstInLink;    // per receiver, then one past the end
+    std::span<const int> outLinksOf(int sender) const {
+      const auto first = static_cast<std::size_t>(firstOutLink[static_cast<std::size_t>(sender)]);
+      return std::span<const int>(outLinks).subspan(
+          first, static_cast<std::size_t>(firstOutLink[static_cast<std::size_t>(sender) + 1]) - first);
+    }
   };
   static Graph makeGraph(const Digraph& graph, int kind, std::uint64_t seed);
   void sendOn(Graph& graph, std::span<const LinkSeam> seams, int sender, double t, const RobotMessage& message);

@@ -5,7 +5,8 @@
 
 namespace formsim::engine {
 
-void NeighbourGrid::build(const std::vector<Vec2>& points, const std::vector<char>& skip, double cellSize) {
+void NeighbourGrid::build(const std::vector<Vec2>& points, const std::vector<char>& skip, double cellSize,
+                         double cellsPerPoint) {
   assert(cellSize > 0.0);
   assert(skip.empty() || skip.size() == points.size());
   items_.clear();
@@ -21,10 +22,10 @@ void NeighbourGrid::build(const std::vector<Vec2>& points, const std::vector<cha
   columns_ = rows_ = 1;
   cellStart_.assign(2, 0);
   if (count == 0) return;
-  // At most about 4 cells per point (and at least one): a team spread over kilometres
-  // gets bigger cells, not a grid that costs more than its points.
+  // At most about cellsPerPoint cells per point (and at least one): a team spread over
+  // kilometres gets bigger cells, not a grid that costs more than its points.
   const Vec2 extent = hi - lo;
-  const double maxCells = 4.0 * static_cast<double>(count) + 16.0;
+  const double maxCells = cellsPerPoint * static_cast<double>(count) + 16.0;
   cell_ = cellSize;
   const double areaCells = (extent.x() / cell_ + 1.0) * (extent.y() / cell_ + 1.0);
   if (areaCells > maxCells) cell_ *= std::sqrt(areaCells / maxCells);

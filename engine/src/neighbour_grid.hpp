@@ -18,8 +18,9 @@ class NeighbourGrid {
  public:
   /// Buckets `points` (item k is points[k]; items with skip[k] are left out, when `skip`
   /// is not empty). `cellSize` (m, > 0) is the smallest cell; it grows when the points
-  /// spread so far that there would be more than about four cells per point.
-  void build(const std::vector<Vec2>& points, const std::vector<char>& skip, double cellSize);
+  /// spread so far that there would be more than about `cellsPerPoint` cells per point.
+  void build(const std::vector<Vec2>& points, const std::vector<char>& skip, double cellSize,
+             double cellsPerPoint = 4.0);
 
   /// Calls f(item) for every item within `radius` of `p` (distance <= radius), and maybe
   /// a few more from the same cells: the caller measures the true distance.

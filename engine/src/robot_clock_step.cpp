@@ -9,6 +9,11 @@
 
 namespace formsim::engine {
 
+namespace {
+// Orders the clock queue as a min-heap of (start, robot): the order never depends on the heap.
+constexpr std::greater<std::pair<double, int>> kLaterSample;
+}  // namespace
+
 void Simulation::State::startRobotClocks() {
   onRobotClocks = true;
   motorsModelled = true;  // a sample's commands leave at its end, which an overrun delays
@@ -24,7 +29,9 @@ void Simulation::State::startRobotClocks() {
   std::vector<RobotMessage> initial(robots.size());
   for (std::size_t i = 0; i < robots.size(); ++i) initial[i].xi = robots[i].xi;
   channels.holdInitial(initial, seams);
-  dueSamples.reserve(robots.size());
+  clockQueue.clear();
+  for (std::size_t i = 0; i < robots.size(); ++i) clockQueue.emplace_back(robots[i].clock.nextStart(), static_cast<int>(i));
+  std::make_heap(clockQueue.begin(), clockQueue.end(), kLaterSample);
 }
 
 FormationState Simulation::State::estimateAtRecord(std::size_t i) const {
@@ -43,29 +50,21 @@ bool Simulation::State::advanceOnRobotClocks() {
   recordSample();
   if (stopIfNotFinite()) return false;
   const double h = def.physicsStep;
-  // Earliest start first; equal starts by robot index, so the order never depends on the heap.
-  const auto later = std::greater<std::pair<double, int>>();
   for (int n = 0; n < def.stepsPerSample; ++n) {
     const double stepStart = static_cast<double>(step) * h;
     const double stepEnd = stepStart + h;
-    dueSamples.clear();
-    for (std::size_t i = 0; i < robots.size(); ++i) {
-      if (robots[i].clock.nextStart() < stepEnd) dueSamples.emplace_back(robots[i].clock.nextStart(), static_cast<int>(i));
-    }
-    std::make_heap(dueSamples.begin(), dueSamples.end(), later);
+    auto due = [&] { return !clockQueue.empty() && clockQueue.front().first < stepEnd; };
     // The safety layer senses the bodies once per physics step in which robots sample:
     // each sees the others as they were at the step's start, at most h before its sample.
-    if (safety && !dueSamples.empty()) senseForSafety();
-    while (!dueSamples.empty()) {
-      std::pop_heap(dueSamples.begin(), dueSamples.end(), later);
-      const int i = dueSamples.back().second;
-      dueSamples.pop_back();
+    if (safety && due()) senseForSafety();
+    // Earliest start first, equal starts by robot index; a robot whose next sample still
+    // falls in this step (a period no longer than h) comes round again.
+    while (due()) {
+      std::pop_heap(clockQueue.begin(), clockQueue.end(), kLaterSample);
+      const int i = clockQueue.back().second;
       runRobotSample(static_cast<std::size_t>(i), stepStart);
-      // A robot whose next sample still falls in this step (a period no longer than h).
-      if (robots[i].clock.nextStart() < stepEnd) {
-        dueSamples.emplace_back(robots[i].clock.nextStart(), i);
-        std::push_heap(dueSamples.begin(), dueSamples.end(), later);
-      }
+      clockQueue.back().first = robots[i].clock.nextStart();
+      std::push_heap(clockQueue.begin(), clockQueue.end(), kLaterSample);
     }
     actuate();
     stepPhysics();

@@ -93,7 +93,9 @@ struct Simulation::State {
   bool onRobotClocks = false;
   bool motorsModelled = false;
   MessageChannels channels;
-  std::vector<std::pair<double, int>> dueSamples;  // scratch: (start, robot) heap of one physics step
+  // (next sample's start, robot) of every robot, a min-heap: a step takes the samples
+  // that start before its end without looking at the robots that do not.
+  std::vector<std::pair<double, int>> clockQueue;
   // Collisions and the optional safety layer (simulation_collisions.cpp).
   ContactLog contacts;
   ChassisProximity proximity;

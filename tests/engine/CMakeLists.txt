@@ -10,6 +10,7 @@ formsim_add_test_binary(formsim_engine_tests
     drive_train_test.cpp
     odometry_test.cpp
     communication_test.cpp
+    flight_queue_test.cpp
     simulation_test.cpp
     convergence_theory_test.cpp
     metrics_test.cpp

@@ -1,0 +1,63 @@
+#pragma once
+// The messages in flight on one link, in send order. Latency is mostly well under a
+// controller period, so a link rarely holds more than one or two at a time: those sit in
+// the link itself, so that sending and delivering touch one place in memory; a longer
+// queue (a delay fault, a slow network) moves to the heap until the link empties.
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace formsim::engine {
+
+template <typename T, std::size_t kInline>
+class FlightQueue {
+ public:
+  std::size_t size() const { return onHeap_ ? heap_.size() : count_; }
+  bool empty() const { return size() == 0; }
+  const T* begin() const { return onHeap_ ? heap_.data() : fixed_.data(); }
+  const T* end() const { return begin() + size(); }
+
+  void push_back(const T& item) {
+    if (!onHeap_ && count_ < kInline) {
+      fixed_[count_++] = item;
+      return;
+    }
+    if (!onHeap_) {
+      heap_.assign(fixed_.begin(), fixed_.begin() + static_cast<std::ptrdiff_t>(count_));
+      onHeap_ = true;
+    }
+    heap_.push_back(item);
+  }
+  /// Puts `item` before everything queued.
+  void push_front(const T& item) {
+    push_back(item);
+    T* first = onHeap_ ? heap_.data() : fixed_.data();
+    std::rotate(first, first + size() - 1, first + size());
+  }
+  void clear() {
+    count_ = 0;
+    heap_.clear();  // keeps its capacity for the next long queue
+    onHeap_ = false;
+  }
+  /// Removes the items `remove` selects; the others keep their order.
+  template <typename Predicate>
+  void eraseIf(Predicate remove) {
+    if (onHeap_) {
+      std::erase_if(heap_, remove);
+      if (heap_.empty()) clear();
+      return;
+    }
+    count_ = static_cast<std::size_t>(std::remove_if(fixed_.begin(), fixed_.begin() + static_cast<std::ptrdiff_t>(count_), remove) -
+                                      fixed_.begin());
+  }
+
+ private:
+  std::array<T, kInline> fixed_{};
+  std::size_t count_ = 0;
+  bool onHeap_ = false;
+  std::vector<T> heap_;
+};
+
+}  // namespace formsim::engine

@@ -71,13 +71,20 @@ def step_table(data):
     return out
 
 
-def threads_table(data):
+def threads_table(data, step_data=()):
     out = ["The robot stack on threads (`simulation.threads`), 10,000 robots of the same team "
            "(`build/bench/formsim_threads_bench --benchmark_repetitions=5`, medians):", "",
-           "| robots | 1 thread, ns per robot-step | 2 threads | speed-up |", "|---:|---:|---:|---:|"]
+           "| robots | 1 thread, ns per robot-step | 2 threads | speed-up | bound with Box2D on one thread |",
+           "|---:|---:|---:|---:|---:|"]
+    # Box2D's step stays on one thread: with b its share of the one-thread step (the bare
+    # quiet-timer step over formsim's, from the step benchmark), two threads can at most
+    # give 1 / (b + (1 - b) / 2).
+    share = {r["robots"]: float(r["bare_box2d_ns"]) / float(r["formsim_ns"]) for r in step_data}
     for r in data:
+        b = share.get(r["robots"])
+        bound = f"{1.0 / (b + (1.0 - b) / 2.0):.2f}x (Box2D {100 * b:.0f} %)" if b else "-"
         out.append(f"| {r['robots']} | {num(r['ns_1_thread'], 0)} | {num(r['ns_2_threads'], 0)} | "
-                   f"{num(r['speedup'], 2)}x |")
+                   f"{num(r['speedup'], 2)}x | {bound} |")
     return out
 
 
@@ -99,8 +106,10 @@ def scale_table(data):
 def section(csv_dir, build, note):
     parts = [f"Measured on {machine()}; build {build_type(build)}. The machine is shared, so the "
              "figures are medians of repetitions, and they move between runs with its load." + (f" {note}" if note else "")]
-    for name, table in (("step_bench.csv", step_table), ("threads_bench.csv", threads_table),
-                        ("scale_bench.csv", scale_table)):
+    step_data = rows(csv_dir / "step_bench.csv")
+    tables = (("step_bench.csv", step_table), ("threads_bench.csv", lambda d: threads_table(d, step_data)),
+              ("scale_bench.csv", scale_table))
+    for name, table in tables:
         data = rows(csv_dir / name)
         if data:
             parts.append("\n".join(table(data)))

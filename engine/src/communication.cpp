@@ -56,11 +56,13 @@ const RobotMessage& CommunicationLayer::sentMessage(int robot, std::int64_t stam
   return history_[static_cast<std::size_t>(stamp % static_cast<std::int64_t>(history_.size()))][robot];
 }
 
-void CommunicationLayer::deliverTable(std::int64_t sample, LinkTable& table,
-                                      std::span<const LinkSeam> links, const Seams& seams) {
+void CommunicationLayer::deliverTable(std::int64_t sample, LinkTable& table, std::span<const LinkSeam> links,
+                                      const Seams& seams, int receiver) {
   const std::int64_t oldestKept =
       std::max(firstKept_, lastSent_ - static_cast<std::int64_t>(history_.size()) + 1);
-  for (std::size_t e = 0; e < table.inbox.size(); ++e) {
+  const auto first = static_cast<std::size_t>(table.begin[static_cast<std::size_t>(receiver)]);
+  const auto last = static_cast<std::size_t>(table.begin[static_cast<std::size_t>(receiver) + 1]);
+  for (std::size_t e = first; e < last; ++e) {
     Inbox& inbox = table.inbox[e];
     inbox.fresh = false;
     const LinkSeam& link = links[e];
@@ -80,8 +82,12 @@ void CommunicationLayer::deliverTable(std::int64_t sample, LinkTable& table,
 }
 
 void CommunicationLayer::deliver(std::int64_t sample, const Seams& seams) {
-  deliverTable(sample, estimation_, seams.estimationLinks, seams);
-  deliverTable(sample, control_, seams.controlLinks, seams);
+  for (int robot = 0; robot + 1 < static_cast<int>(estimation_.begin.size()); ++robot) deliverTo(robot, sample, seams);
+}
+
+void CommunicationLayer::deliverTo(int receiver, std::int64_t sample, const Seams& seams) {
+  deliverTable(sample, estimation_, seams.estimationLinks, seams, receiver);
+  deliverTable(sample, control_, seams.controlLinks, seams, receiver);
 }
 
 std::span<const Inbox> CommunicationLayer::estimationInboxes(int robot) const {

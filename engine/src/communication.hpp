@@ -39,6 +39,9 @@ class CommunicationLayer {
   /// Delivers, on every link, the message its delay selects, at the start of `sample`.
   /// A link delivers nothing while it is down or lost, or while its sender is silent.
   void deliver(std::int64_t sample, const Seams& seams);
+  /// deliver() for robot `receiver`'s in-links only: robots' deliveries touch nothing in
+  /// common, so they may run on different threads.
+  void deliverTo(int receiver, std::int64_t sample, const Seams& seams);
 
   /// Keeps at least `history` samples of sent messages from now on (a comm_delay added
   /// while running). Messages sent before the call stay as old as the history held then:
@@ -65,7 +68,7 @@ class CommunicationLayer {
   };
   const RobotMessage& sentMessage(int robot, std::int64_t stamp) const;
   void deliverTable(std::int64_t sample, LinkTable& table, std::span<const LinkSeam> links,
-                    const Seams& seams);
+                    const Seams& seams, int receiver);
   static LinkTable makeTable(const Digraph& graph, const std::vector<RobotMessage>& initial);
 
   LinkTable estimation_;

@@ -121,7 +121,9 @@ struct Simulation::State {
   ReferenceSample referenceAt(double t) const { return referenceOverride ? *referenceOverride : trajectory.at(t); }
 
   void refreshTopology();
-  void communicate() { communication.deliver(sample, seams); }
+  void communicate() {
+    parallel.forEach(robots.size(), [this](std::size_t i) { communication.deliverTo(static_cast<int>(i), sample, seams); });
+  }
   void sense();
   /// Reads robot i's encoders `sinceStep` s after the current physics step began.
   void senseRobot(std::size_t i, double sinceStep);

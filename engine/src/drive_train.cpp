@@ -72,111 +72,132 @@ DriveTrainParams makeDriveTrainParams(const RobotTypeDef& type, double floorFric
 
 namespace {
 
-// The sequential-impulse solve of up to W robots. Every lane's operations
+// The sequential-impulse solve of up to W robots, one lane each. Every lane's operations
 // are exactly those of one robot solved alone (a select keeps a value's bits, and scaling
 // by 1 leaves them as they are), so batching changes no result. Unused lanes repeat the
 // first robot and are not written back.
 template <int W>
-[[gnu::always_inline]] inline void solveLanes(const DriveTrainLane* lane, int count, double h, DriveResult* result) {
+struct LaneSolve {
   using Lanes = typename Vector<W>::Lanes;
   using LaneMask = typename Vector<W>::Mask;
-  Lanes vx{}, vy{}, w{}, invMass{}, invInertia{}, radius{}, invWheelInertia{}, wheelInertia{}, axle{}, grip{},
-      grip2{}, rollingLimit{};
+  // The chassis in its own frame (x forward, y to the left), where the contact points are
+  // fixed: wheel k sits at (axleOffset, side_k).
+  Lanes vx{}, vy{}, w{}, vx0{}, vy0{}, w0{};
+  Lanes invMass{}, invInertia{}, radius{}, invWheelInertia{}, wheelInertia{}, axle{}, grip{}, grip2{}, rollingLimit{};
   Lanes spin[2]{}, target[2]{}, motorLimit[2]{}, side[2]{}, rollingMass[2]{}, sidewaysMass[2]{};
+  Lanes motor[2]{}, rolling[2]{}, longitudinal[2]{}, sideways[2]{};  // accumulated impulses
   LaneMask turns[2]{};  // a locked wheel neither resists, nor is driven, nor spins
-  double slip[2][W];
-  for (int l = 0; l < W; ++l) {
-    // Everything is solved in the chassis frame (x forward, y to the left), where the
-    // contact points are fixed: wheel k sits at (axleOffset, side_k).
-    const DriveTrainLane& in = lane[l < count ? l : 0];
+  double slip[2][W]{};
+
+  [[gnu::always_inline]] void gather(const DriveTrainLane* lane, int count, double h) {
+    for (int l = 0; l < W; ++l) {
+      const DriveTrainLane& in = lane[l < count ? l : 0];
+      const DriveTrainParams& p = *in.params;
+      const double c = in.cosHeading, s = in.sinHeading;
+      const Vec2& v = in.chassis.linear;
+      vx[l] = c * v.x() + s * v.y();
+      vy[l] = -s * v.x() + c * v.y();
+      w[l] = in.chassis.angular;
+      invMass[l] = p.invMass;
+      invInertia[l] = p.invInertia;
+      radius[l] = p.wheelRadius;
+      invWheelInertia[l] = p.invWheelInertia;
+      wheelInertia[l] = 1.0 / p.invWheelInertia;
+      axle[l] = p.axleOffset;
+      grip[l] = p.gripLimit * h;
+      grip2[l] = grip[l] * grip[l];
+      rollingLimit[l] = p.rollingLimit * h;
+      side[0][l] = p.halfBase;
+      side[1][l] = -p.halfBase;
+      for (int k = 0; k < 2; ++k) gatherWheel(in, k, l, l < count, h);
+    }
+    vx0 = vx;
+    vy0 = vy;
+    w0 = w;
+  }
+
+  [[gnu::always_inline]] void gatherWheel(const DriveTrainLane& in, int k, int l, bool used, double h) {
     const DriveTrainParams& p = *in.params;
-    const double c = in.cosHeading, s = in.sinHeading;
-    const Vec2& v = in.chassis.linear;
-    vx[l] = c * v.x() + s * v.y();
-    vy[l] = -s * v.x() + c * v.y();
-    w[l] = in.chassis.angular;
-    invMass[l] = p.invMass;
-    invInertia[l] = p.invInertia;
-    radius[l] = p.wheelRadius;
-    invWheelInertia[l] = p.invWheelInertia;
-    wheelInertia[l] = 1.0 / p.invWheelInertia;
-    axle[l] = p.axleOffset;
-    grip[l] = p.gripLimit * h;
-    grip2[l] = grip[l] * grip[l];
-    rollingLimit[l] = p.rollingLimit * h;
-    side[0][l] = p.halfBase;
-    side[1][l] = -p.halfBase;
     const WheelDrive& drive = *in.drive;
-    for (int k = 0; k < 2; ++k) {
-      WheelState wheel = (*in.wheels)[k];
-      if (drive.locked[k]) {
-        wheel.spin = 0.0;
-        wheel.servoTarget = 0.0;
+    WheelState wheel = (*in.wheels)[k];
+    if (drive.locked[k]) {
+      wheel.spin = 0.0;
+      wheel.servoTarget = 0.0;
+    }
+    // The speed servo follows its set point with a first-order response and, like a real
+    // motor controller with integral action, holds that speed against any load the torque
+    // limit allows.
+    const double command = drive.gain[k] * drive.setPoint[k] / p.wheelRadius;
+    wheel.servoTarget += (command - wheel.servoTarget) * p.servoBlend;
+    if (used) (*in.wheels)[k] = wheel;
+    target[k][l] = drive.locked[k] ? 0.0 : wheel.servoTarget;
+    motorLimit[k][l] = p.torqueLimit * drive.gain[k] * h;
+    rollingMass[k][l] = drive.locked[k] ? p.lockedRollingMass[k] : p.rollingMass[k];
+    sidewaysMass[k][l] = p.sidewaysMass[k];
+    turns[k][l] = drive.locked[k] ? 0 : -1;
+    spin[k][l] = wheel.spin;
+    slip[k][l] = wheel.spin * p.wheelRadius - (vx[l] - w[l] * side[k][l]);
+  }
+
+  // One sequential-impulse pass over wheel k's motor and tyre.
+  [[gnu::always_inline]] void sweepWheel(int k) {
+    // Rolling resistance, a bounded torque against the wheel's turning; then the motor,
+    // driving the wheel to its target speed within the torque limit. In this order the tyre
+    // sees the speed the motor holds, so there is no steady-state shortfall.
+    Lanes resistance = -spin[k] * wheelInertia;
+    clampAccumulate(rolling[k], resistance, rollingLimit);
+    const Lanes resisted = spin[k] + invWheelInertia * resistance;
+    Lanes drive = (target[k] - resisted) * wheelInertia;
+    clampAccumulate(motor[k], drive, motorLimit[k]);
+    const Lanes driven = resisted + invWheelInertia * drive;
+    const Lanes sp = turns[k] ? driven : spin[k];
+    // Tyre: remove the rolling slip and the sideways sliding, within the friction circle.
+    const Lanes contactX = vx - w * side[k];
+    const Lanes contactY = vy + w * axle;
+    Lanes nextLong = longitudinal[k] + (sp * radius - contactX) * rollingMass[k];
+    Lanes nextSide = sideways[k] - contactY * sidewaysMass[k];
+    const Lanes magnitude2 = nextLong * nextLong + nextSide * nextSide;
+    const LaneMask sliding = magnitude2 > grip2;
+    Lanes scale = Lanes{} + 1.0;
+    for (int l = 0; l < W; ++l) {
+      if (sliding[l]) scale[l] = grip[l] / std::sqrt(magnitude2[l]);  // roots only where needed
+    }
+    nextLong *= scale;
+    nextSide *= scale;
+    const Lanes dLong = nextLong - longitudinal[k];
+    const Lanes dSide = nextSide - sideways[k];
+    longitudinal[k] = nextLong;
+    sideways[k] = nextSide;
+    vx += invMass * dLong;
+    vy += invMass * dSide;
+    w += invInertia * (axle * dSide - side[k] * dLong);
+    spin[k] = turns[k] ? sp - radius * dLong * invWheelInertia : sp;
+  }
+
+  [[gnu::always_inline]] void scatter(const DriveTrainLane* lane, int count, double h, DriveResult* result) const {
+    for (int l = 0; l < count; ++l) {
+      for (int k = 0; k < 2; ++k) {
+        WheelState& wheel = (*lane[l].wheels)[k];
+        wheel.spin = spin[k][l];
+        wheel.angle += wheel.spin * h;
+        result[l].slip[k] = slip[k][l];
       }
-      // The speed servo follows its set point with a first-order response and, like a
-      // real motor controller with integral action, holds that speed against any load
-      // the torque limit allows.
-      const double command = drive.gain[k] * drive.setPoint[k] / p.wheelRadius;
-      wheel.servoTarget += (command - wheel.servoTarget) * p.servoBlend;
-      if (l < count) (*in.wheels)[k] = wheel;
-      target[k][l] = drive.locked[k] ? 0.0 : wheel.servoTarget;
-      motorLimit[k][l] = p.torqueLimit * drive.gain[k] * h;
-      rollingMass[k][l] = drive.locked[k] ? p.lockedRollingMass[k] : p.rollingMass[k];
-      sidewaysMass[k][l] = p.sidewaysMass[k];
-      turns[k][l] = drive.locked[k] ? 0 : -1;
-      spin[k][l] = wheel.spin;
-      slip[k][l] = wheel.spin * p.wheelRadius - (vx[l] - w[l] * side[k][l]);
+      const double c = lane[l].cosHeading, s = lane[l].sinHeading;
+      const double dvx = vx[l] - vx0[l], dvy = vy[l] - vy0[l];
+      result[l].linearImpulse = Vec2(c * dvx - s * dvy, s * dvx + c * dvy) / invMass[l];
+      result[l].angularImpulse = (w[l] - w0[l]) / invInertia[l];
     }
   }
-  const Lanes vx0 = vx, vy0 = vy, w0 = w, one = Lanes{} + 1.0;
-  Lanes motor[2] = {}, rolling[2] = {}, longitudinal[2] = {}, sideways[2] = {};
+};
+
+template <int W>
+[[gnu::always_inline]] inline void solveLanes(const DriveTrainLane* lane, int count, double h, DriveResult* result) {
+  LaneSolve<W> solve;
+  solve.gather(lane, count, h);
   for (int iteration = 0; iteration < kIterations; ++iteration) {
-    for (int k = 0; k < 2; ++k) {
-      // Rolling resistance, a bounded torque against the wheel's turning; then the motor,
-      // driving the wheel to its target speed within the torque limit. In this order the
-      // tyre sees the speed the motor holds, so there is no steady-state shortfall.
-      Lanes resistance = -spin[k] * wheelInertia;
-      clampAccumulate(rolling[k], resistance, rollingLimit);
-      const Lanes resisted = spin[k] + invWheelInertia * resistance;
-      Lanes drive = (target[k] - resisted) * wheelInertia;
-      clampAccumulate(motor[k], drive, motorLimit[k]);
-      const Lanes driven = resisted + invWheelInertia * drive;
-      const Lanes sp = turns[k] ? driven : spin[k];
-      // Tyre: remove the rolling slip and the sideways sliding, within the friction circle.
-      const Lanes contactX = vx - w * side[k];
-      const Lanes contactY = vy + w * axle;
-      Lanes nextLong = longitudinal[k] + (sp * radius - contactX) * rollingMass[k];
-      Lanes nextSide = sideways[k] - contactY * sidewaysMass[k];
-      const Lanes magnitude2 = nextLong * nextLong + nextSide * nextSide;
-      const LaneMask sliding = magnitude2 > grip2;
-      Lanes scale = one;
-      for (int l = 0; l < W; ++l) {
-        if (sliding[l]) scale[l] = grip[l] / std::sqrt(magnitude2[l]);  // roots only where needed
-      }
-      nextLong *= scale;
-      nextSide *= scale;
-      const Lanes dLong = nextLong - longitudinal[k];
-      const Lanes dSide = nextSide - sideways[k];
-      longitudinal[k] = nextLong;
-      sideways[k] = nextSide;
-      vx += invMass * dLong;
-      vy += invMass * dSide;
-      w += invInertia * (axle * dSide - side[k] * dLong);
-      spin[k] = turns[k] ? sp - radius * dLong * invWheelInertia : sp;
-    }
+    for (int k = 0; k < 2; ++k) solve.sweepWheel(k);
   }
-  for (int l = 0; l < count; ++l) {
-    for (int k = 0; k < 2; ++k) {
-      WheelState& wheel = (*lane[l].wheels)[k];
-      wheel.spin = spin[k][l];
-      wheel.angle += wheel.spin * h;
-      result[l].slip[k] = slip[k][l];
-    }
-    const double c = lane[l].cosHeading, s = lane[l].sinHeading;
-    const double dvx = vx[l] - vx0[l], dvy = vy[l] - vy0[l];
-    result[l].linearImpulse = Vec2(c * dvx - s * dvy, s * dvx + c * dvy) / invMass[l];
-    result[l].angularImpulse = (w[l] - w0[l]) / invInertia[l];
-  }
+  solve.scatter(lane, count, h, result);
 }
 
 // Four lanes in one AVX register where the processor has AVX2 (the same bits: AVX2 has no
@@ -185,7 +206,10 @@ template <int W>
 [[gnu::target("avx2")]] void solveFourLanes(const DriveTrainLane* lanes, int count, double h, DriveResult* results) {
   solveLanes<4>(lanes, count, h, results);
 }
-bool hasFourLanes() { return __builtin_cpu_supports("avx2"); }
+bool hasFourLanes() {
+  __builtin_cpu_init();  // in case this runs before main, from a static constructor
+  return __builtin_cpu_supports("avx2");
+}
 #else
 void solveFourLanes(const DriveTrainLane*, int, double, DriveResult*) {}
 bool hasFourLanes() { return false; }
@@ -209,7 +233,9 @@ LaneWidth widestLanes() {
 
 void solveDriveTrains(const DriveTrainLane* lanes, int count, double physicsStep, DriveResult* results,
                       LaneWidth width) {
-  if (width == LaneWidth::kFour && count > 0) return solveFourLanes(lanes, count, physicsStep, results);
+  if (width == LaneWidth::kFour && widestLanes() == LaneWidth::kFour && count > 0) {
+    return solveFourLanes(lanes, count, physicsStep, results);
+  }
   for (int first = 0; first < count; first += 2) {
     solveLanes<2>(lanes + first, std::min(2, count - first), physicsStep, results + first);
   }

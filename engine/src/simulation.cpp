@@ -247,13 +247,6 @@ void Simulation::State::controlRobot(std::size_t i) {
   rec.safetyCorrection = (command - out.command).norm();
 }
 
-void Simulation::State::issueMotorCommands() {
-  const double t = static_cast<double>(sample) * period();
-  parallel.forEach(robots.size(), [this, t](std::size_t i) {
-    robots[i].motor.command(t, robots[i].wheelDrive.setPoint);
-  });
-}
-
 void Simulation::State::recordSample() {
   const double t = static_cast<double>(sample) * period();
   const bool settled = t >= def.settleTime;
@@ -271,12 +264,19 @@ void Simulation::State::recordSample() {
     team.trackingError = std::max(team.trackingError, rec.trackingError);
     ++team.liveRobots;
   }
+  // Each pair's error on the robot threads (the reads are scattered over the team), then
+  // their sum in pair order on this one, so the mean has the same bits for any count.
+  pairErrors.resize(pairs.size());
+  parallel.forEach(pairs.size(), [this](std::size_t k) {
+    const FormationPair& p = pairs[k];
+    const RobotRecord &a = record.robots[p.a], &b = record.robots[p.b];
+    pairErrors[k] = a.alive && b.alive ? std::abs((a.handPoint - b.handPoint).norm() - p.desiredDistance) : -1.0;
+  });
   double pairSum = 0.0;
   int pairCount = 0;
-  for (const FormationPair& p : pairs) {
-    if (!record.robots[p.a].alive || !record.robots[p.b].alive) continue;
-    const double distance = (record.robots[p.a].handPoint - record.robots[p.b].handPoint).norm();
-    pairSum += std::abs(distance - p.desiredDistance);
+  for (const double error : pairErrors) {
+    if (error < 0.0) continue;
+    pairSum += error;
     ++pairCount;
   }
   team.formationError = pairCount > 0 ? pairSum / pairCount : 0.0;
@@ -344,45 +344,6 @@ void Simulation::State::broadcast() {
     m.trackingError = r.error;
   });
   communication.send(sample, outboxes);
-}
-
-void Simulation::State::actuate() {
-  // Each robot pushes only its own body, so the robots' drive trains run in parallel, a
-  // batch of neighbouring robots at a time; Box2D's step that follows stays on this thread.
-  const double h = def.physicsStep;
-  const std::size_t n = robots.size(), lanes = kDriveTrainLanes;
-  parallel.forEach((n + lanes - 1) / lanes, [this, h, n, lanes](std::size_t batch) {
-    DriveTrainLane lane[kDriveTrainLanes];
-    WheelDrive shaped[kDriveTrainLanes];
-    std::size_t robot[kDriveTrainLanes];
-    int count = 0;
-    for (std::size_t i = batch * lanes; i < std::min(n, (batch + 1) * lanes); ++i) {
-      RobotRuntime& r = robots[i];
-      if (!seams.robots[i].present) continue;
-      const b2Vec2 v = r.body->GetLinearVelocity();
-      const b2Rot& q = r.body->GetTransform().q;
-      // Modelled motors (section 7.4) take the commanded set point late and at a bounded rate.
-      if (motorsModelled) {
-        shaped[count] = r.wheelDrive;
-        shaped[count].setPoint = r.motor.setPointAt(static_cast<double>(step) * h, h);
-      }
-      lane[count] = {&r.drive, q.c, q.s, {{v.x, v.y}, r.body->GetAngularVelocity()}, &r.wheels,
-                     motorsModelled ? &shaped[count] : &r.wheelDrive};
-      robot[count++] = i;
-    }
-    DriveResult result[kDriveTrainLanes];
-    solveDriveTrains(lane, count, h, result);
-    for (int l = 0; l < count; ++l) applyDrive(robots[robot[l]], result[l]);
-  });
-}
-
-void Simulation::State::applyDrive(RobotRuntime& r, const DriveResult& result) {
-  r.slip = result.slip;
-  if (result.linearImpulse.squaredNorm() > 0.0 || result.angularImpulse != 0.0) {
-    r.body->ApplyLinearImpulseToCenter(
-        b2Vec2(static_cast<float>(result.linearImpulse.x()), static_cast<float>(result.linearImpulse.y())), true);
-    r.body->ApplyAngularImpulse(static_cast<float>(result.angularImpulse), true);
-  }
 }
 
 const SimulationDef& Simulation::def() const { return state_->def; }

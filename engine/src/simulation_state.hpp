@@ -2,7 +2,8 @@
 // The mutable state of a Simulation and its phases, shared by the files that implement
 // them: simulation.cpp (construction, the lock-step sample and its phases),
 // simulation_views.cpp (topology, effective graphs, snapshots) and robot_clock_step.cpp
-// (the same phases, each robot on its own clock: docs/spec.md, section 7) and
+// (the same phases, each robot on its own clock: docs/spec.md, section 7),
+// simulation_actuation.cpp (motor commands, the drive trains of each physics step) and
 // simulation_collisions.cpp (contacts, the chassis' distances, the safety layer).
 
 #include "chassis_proximity.hpp"
@@ -75,6 +76,7 @@ struct Simulation::State {
   Seams seams;
   std::vector<RobotRuntime> robots;
   std::vector<FormationPair> pairs;
+  std::vector<double> pairErrors;  // scratch: |distance - desired| per pair, negative: not counted
   std::optional<ReferenceSample> referenceOverride;
   ReferenceSample reference;
   std::int64_t sample = 0;

@@ -1,8 +1,9 @@
 #pragma once
-// The messages in flight on one link, in send order. Latency is mostly well under a
-// controller period, so a link rarely holds more than one or two at a time: those sit in
-// the link itself, so that sending and delivering touch one place in memory; a longer
-// queue (a delay fault, a slow network) moves to the heap until the link empties.
+// What is in flight on one link (messages, in send order) or to one robot's motors
+// (commands, in issue order). Latency is mostly well under a controller period, so there
+// are rarely more than one or two at a time: those sit in the owner itself, so that
+// sending and receiving touch one place in memory; a longer queue (a delay fault, a slow
+// network) moves to the heap until it empties.
 
 #include <algorithm>
 #include <array>
@@ -40,6 +41,17 @@ class FlightQueue {
     count_ = 0;
     heap_.clear();  // keeps its capacity for the next long queue
     onHeap_ = false;
+  }
+  /// Removes the first `count` items.
+  void eraseFront(std::size_t count) {
+    if (count >= size()) return clear();
+    T* first = onHeap_ ? heap_.data() : fixed_.data();
+    std::move(first + count, first + size(), first);
+    if (onHeap_) {
+      heap_.resize(heap_.size() - count);
+    } else {
+      count_ -= count;
+    }
   }
   /// Removes the items `remove` selects; the others keep their order.
   template <typename Predicate>

@@ -18,10 +18,11 @@ MotorModel::WheelPair MotorModel::setPointAt(double t, double h) {
   // Commands are issued in time order, so the ones due form a prefix; the newest of them wins.
   if (pending_.empty() && applied_ == target_) return applied_;  // settled: nothing to do
   std::size_t due = 0;
-  while (due < pending_.size() && pending_[due].effective <= t + kTimeTolerance) ++due;
+  const Command* queued = pending_.begin();
+  while (due < pending_.size() && queued[due].effective <= t + kTimeTolerance) ++due;
   if (due > 0) {
-    target_ = pending_[due - 1].setPoint;
-    pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(due));
+    target_ = queued[due - 1].setPoint;
+    pending_.eraseFront(due);
   }
   if (def_.maxAcceleration <= 0.0) {
     applied_ = target_;

@@ -5,6 +5,8 @@
 // it by at most maxAcceleration * h per physics step (the motor controller's acceleration
 // profile). With neither, the set point is the command, at once.
 
+#include "flight_queue.hpp"
+
 #include <formsim/engine/execution_def.hpp>
 
 #include <array>
@@ -31,7 +33,7 @@ class MotorModel {
     WheelPair setPoint{0.0, 0.0};
   };
   MotorDef def_;
-  std::vector<Command> pending_;  // in issue order
+  FlightQueue<Command, 2> pending_;  // in issue order
   WheelPair target_{0.0, 0.0};
   WheelPair applied_{0.0, 0.0};
 };

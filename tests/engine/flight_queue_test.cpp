@@ -37,3 +37,18 @@ TEST(FlightQueue, KeepsSendOrderInsideAndPastItsInlineRoom) {
   queue.clear();
   EXPECT_EQ(queue.size(), 0u);
 }
+
+TEST(FlightQueue, EraseFrontDropsTheOldestInBothPlaces) {
+  FlightQueue<int, 2> queue;
+  queue.push_back(1);
+  queue.push_back(2);
+  queue.eraseFront(1);
+  EXPECT_EQ(contents(queue), (std::vector<int>{2}));
+  for (int m = 3; m <= 6; ++m) queue.push_back(m);  // now on the heap
+  queue.eraseFront(2);
+  EXPECT_EQ(contents(queue), (std::vector<int>{4, 5, 6}));
+  queue.eraseFront(7);  // more than it holds: empty, and back in place
+  EXPECT_TRUE(queue.empty());
+  queue.push_back(8);
+  EXPECT_EQ(contents(queue), (std::vector<int>{8}));
+}

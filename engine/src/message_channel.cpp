@@ -107,6 +107,14 @@ void MessageChannels::deliver(int receiver, double t, CommunicationLayer& inboxe
   deliverOn(control_, seams.controlLinks, receiver, t, inboxes.arrivingControlInboxes(receiver));
 }
 
+void MessageChannels::prefetchFor(int receiver) const {
+  for (const Graph* g : {&estimation_, &control_}) {
+    const auto r = static_cast<std::size_t>(receiver);
+    if (r + 1 >= g->firstInLink.size()) continue;
+    for (int e = g->firstInLink[r]; e < g->firstInLink[r + 1]; ++e) __builtin_prefetch(&g->links[static_cast<std::size_t>(e)]);
+  }
+}
+
 std::size_t MessageChannels::inFlight() const {
   std::size_t total = 0;
   for (const Graph* g : {&estimation_, &control_})

@@ -42,6 +42,10 @@ class MessageChannels {
   /// A link that is down at delivery loses what arrived on it.
   void deliver(int receiver, double t, CommunicationLayer& inboxes, const Seams& seams);
 
+  /// Asks the processor to start loading robot `receiver`'s in-links, whose delivery comes
+  /// soon: samples run in time order, so their links are scattered in memory.
+  void prefetchFor(int receiver) const;
+
   /// Messages sent but not yet delivered, over all links.
   std::size_t inFlight() const;
 

@@ -5,14 +5,8 @@
 #include "simulation_state.hpp"
 
 #include <algorithm>
-#include <functional>
 
 namespace formsim::engine {
-
-namespace {
-// Orders the clock queue as a min-heap of (start, robot): the order never depends on the heap.
-constexpr std::greater<std::pair<double, int>> kLaterSample;
-}  // namespace
 
 void Simulation::State::startRobotClocks() {
   onRobotClocks = true;
@@ -29,9 +23,9 @@ void Simulation::State::startRobotClocks() {
   std::vector<RobotMessage> initial(robots.size());
   for (std::size_t i = 0; i < robots.size(); ++i) initial[i].xi = robots[i].xi;
   channels.holdInitial(initial, seams);
-  clockQueue.clear();
-  for (std::size_t i = 0; i < robots.size(); ++i) clockQueue.emplace_back(robots[i].clock.nextStart(), static_cast<int>(i));
-  std::make_heap(clockQueue.begin(), clockQueue.end(), kLaterSample);
+  nextStarts.clear();
+  for (const RobotRuntime& r : robots) nextStarts.push_back(r.clock.nextStart());
+  dueSamples.reserve(robots.size());
 }
 
 FormationState Simulation::State::estimateAtRecord(std::size_t i) const {
@@ -53,24 +47,51 @@ bool Simulation::State::advanceOnRobotClocks() {
   for (int n = 0; n < def.stepsPerSample; ++n) {
     const double stepStart = static_cast<double>(step) * h;
     const double stepEnd = stepStart + h;
-    auto due = [&] { return !clockQueue.empty() && clockQueue.front().first < stepEnd; };
+    // The samples that start in this step, earliest first, equal starts by robot index.
+    dueSamples.clear();
+    for (std::size_t i = 0; i < nextStarts.size(); ++i) {
+      if (nextStarts[i] < stepEnd) dueSamples.emplace_back(nextStarts[i], static_cast<int>(i));
+    }
+    std::sort(dueSamples.begin(), dueSamples.end());
     // The safety layer senses the bodies once per physics step in which robots sample:
     // each sees the others as they were at the step's start, at most h before its sample.
-    if (safety && due()) senseForSafety();
-    // Earliest start first, equal starts by robot index; a robot whose next sample still
-    // falls in this step (a period no longer than h) comes round again.
-    while (due()) {
-      std::pop_heap(clockQueue.begin(), clockQueue.end(), kLaterSample);
-      const int i = clockQueue.back().second;
+    if (safety && !dueSamples.empty()) senseForSafety();
+    for (std::size_t k = 0; k < dueSamples.size(); ++k) {
+      const int i = dueSamples[k].second;
+      if (k + 1 < dueSamples.size()) prefetchSample(static_cast<std::size_t>(dueSamples[k + 1].second));
       runRobotSample(static_cast<std::size_t>(i), stepStart);
-      clockQueue.back().first = robots[i].clock.nextStart();
-      std::push_heap(clockQueue.begin(), clockQueue.end(), kLaterSample);
+      nextStarts[static_cast<std::size_t>(i)] = robots[i].clock.nextStart();
+      // A robot whose next sample still falls in this step (a period no longer than h)
+      // takes its place among those still to come.
+      if (nextStarts[static_cast<std::size_t>(i)] < stepEnd) {
+        const std::pair<double, int> again{nextStarts[static_cast<std::size_t>(i)], i};
+        dueSamples.insert(std::upper_bound(dueSamples.begin() + static_cast<std::ptrdiff_t>(k) + 1, dueSamples.end(), again),
+                          again);
+      }
     }
     actuate();
     stepPhysics();
   }
   ++sample;
   return true;
+}
+
+namespace {
+template <typename T>
+void prefetchAll(const T& object) {
+  const char* bytes = reinterpret_cast<const char*>(&object);
+  for (std::size_t offset = 0; offset < sizeof(T); offset += 64) __builtin_prefetch(bytes + offset);
+}
+}  // namespace
+
+void Simulation::State::prefetchSample(std::size_t i) const {
+  // A robot's state spans a few dozen cache lines in several arrays, and its links lie
+  // elsewhere again: samples in time order visit robots in no order memory favours.
+  prefetchAll(robots[i]);
+  prefetchAll(def.robots[i]);
+  prefetchAll(seams.robots[i]);
+  prefetchAll(record.robots[i]);
+  channels.prefetchFor(static_cast<int>(i));
 }
 
 void Simulation::State::runRobotSample(std::size_t i, double stepStart) {

@@ -95,9 +95,10 @@ struct Simulation::State {
   bool onRobotClocks = false;
   bool motorsModelled = false;
   MessageChannels channels;
-  // (next sample's start, robot) of every robot, a min-heap: a step takes the samples
-  // that start before its end without looking at the robots that do not.
-  std::vector<std::pair<double, int>> clockQueue;
+  // Every robot's next sample start, side by side so that a physics step finds the
+  // samples due in it with one short scan; and those, as (start, robot) in order.
+  std::vector<double> nextStarts;
+  std::vector<std::pair<double, int>> dueSamples;
   // Collisions and the optional safety layer (simulation_collisions.cpp).
   ContactLog contacts;
   ChassisProximity proximity;
@@ -155,6 +156,8 @@ struct Simulation::State {
   // robot_clock_step.cpp
   void startRobotClocks();
   bool advanceOnRobotClocks();
+  /// Starts loading what robot i's sample will touch (the next one due, in time order).
+  void prefetchSample(std::size_t i) const;
   void runRobotSample(std::size_t i, double stepStart);
 };
 

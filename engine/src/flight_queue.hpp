@@ -66,9 +66,11 @@ class FlightQueue {
   }
 
  private:
-  std::array<T, kInline> fixed_{};
+  // The size first: it is what a look at an empty queue reads (and what a prefetch of
+  // the queue's first cache line brings).
   std::size_t count_ = 0;
   bool onHeap_ = false;
+  std::array<T, kInline> fixed_{};
   std::vector<T> heap_;
 };
 

@@ -35,6 +35,15 @@ double box2dDistance(const OrientedBox& a, const OrientedBox& b) {
   return output.distance;
 }
 
+// A box at a random heading with its centre within `spread` m of the origin on each axis
+// and half extents of 5 to 40 cm (the braced list draws in order, left to right).
+OrientedBox randomBox(Random& random, double spread) {
+  const double angle = random.uniform(-kPi, kPi);
+  return OrientedBox{{random.uniform(-spread, spread), random.uniform(-spread, spread)},
+                     {std::cos(angle), std::sin(angle)},
+                     {random.uniform(0.05, 0.4), random.uniform(0.05, 0.4)}};
+}
+
 }  // namespace
 
 TEST(ChassisGeometry, ChassisBoxSitsBehindTheAxleByItsOffset) {
@@ -57,13 +66,7 @@ TEST(ChassisGeometry, BoxDistanceAgreesWithBox2D) {
   Random random = Random::stream(3, StreamPurpose::kSensorNoise, 1);
   int apart = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    auto box = [&]() {
-      const double angle = random.uniform(-kPi, kPi);
-      return OrientedBox{{random.uniform(-1.0, 1.0), random.uniform(-1.0, 1.0)},
-                         {std::cos(angle), std::sin(angle)},
-                         {random.uniform(0.05, 0.4), random.uniform(0.05, 0.4)}};
-    };
-    const OrientedBox a = box(), b = box();
+    const OrientedBox a = randomBox(random, 1.0), b = randomBox(random, 1.0);
     const double ours = boxDistance(a, b), theirs = box2dDistance(a, b);
     // Box2D works in float: a few micrometres.
     EXPECT_NEAR(ours, theirs, 2e-5) << "trial " << trial;
@@ -80,13 +83,7 @@ TEST(ChassisGeometry, SeparationAlongCentresIsALowerBoundAndExactSideBySide) {
   EXPECT_LT(separationAlongCentres(a, a), 0.0);  // the same centre: no bound at all
   Random random = Random::stream(4, StreamPurpose::kSensorNoise, 2);
   for (int trial = 0; trial < 2000; ++trial) {
-    auto box = [&]() {
-      const double angle = random.uniform(-kPi, kPi);
-      return OrientedBox{{random.uniform(-2.0, 2.0), random.uniform(-2.0, 2.0)},
-                         {std::cos(angle), std::sin(angle)},
-                         {random.uniform(0.05, 0.4), random.uniform(0.05, 0.4)}};
-    };
-    const OrientedBox p = box(), q = box();
+    const OrientedBox p = randomBox(random, 2.0), q = randomBox(random, 2.0);
     EXPECT_LE(separationAlongCentres(p, q), boxDistance(p, q) + 1e-12) << "trial " << trial;
     EXPECT_GE(separationAlongCentres(p, q), (q.centre - p.centre).norm() - circumradius(p) - circumradius(q) - 1e-12);
   }

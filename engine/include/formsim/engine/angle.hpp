@@ -7,11 +7,13 @@ namespace formsim::engine {
 
 inline constexpr double kPi = std::numbers::pi;
 
+/// Wraps any angle to (-pi, pi] by the remainder of a division by 2 pi.
+double foldAngle(double angle);
+
 /// Wraps an angle to (-pi, pi]. Every difference of headings or of formation-state
 /// orientations goes through here (docs/spec.md, section 2), so +pi and -pi never disagree.
 /// An angle already in range (nearly every one) is returned as it is, which is exactly
-/// what the general fold gives it, without its division.
-double foldAngle(double angle);
+/// what foldAngle gives it, without its division.
 inline double wrapAngle(double angle) {
   if (angle > -kPi && angle <= kPi) return angle;
   return foldAngle(angle);

@@ -82,12 +82,14 @@ struct LaneSolve {
   using LaneMask = typename Vector<W>::Mask;
   // The chassis in its own frame (x forward, y to the left), where the contact points are
   // fixed: wheel k sits at (axleOffset, side_k).
-  Lanes vx{}, vy{}, w{}, vx0{}, vy0{}, w0{};
-  Lanes invMass{}, invInertia{}, radius{}, invWheelInertia{}, wheelInertia{}, axle{}, grip{}, grip2{}, rollingLimit{};
-  Lanes spin[2]{}, target[2]{}, motorLimit[2]{}, side[2]{}, rollingMass[2]{}, sidewaysMass[2]{};
+  // gather() sets every lane of these (left uninitialised: zeroing them costs as much as a
+  // sweep).
+  Lanes vx, vy, w, vx0, vy0, w0;
+  Lanes invMass, invInertia, radius, invWheelInertia, wheelInertia, axle, grip, grip2, rollingLimit;
+  Lanes spin[2], target[2], motorLimit[2], side[2], rollingMass[2], sidewaysMass[2];
+  LaneMask turns[2];  // a locked wheel neither resists, nor is driven, nor spins
+  double slip[2][W];
   Lanes motor[2]{}, rolling[2]{}, longitudinal[2]{}, sideways[2]{};  // accumulated impulses
-  LaneMask turns[2]{};  // a locked wheel neither resists, nor is driven, nor spins
-  double slip[2][W]{};
 
   [[gnu::always_inline]] void gather(const DriveTrainLane* lane, int count, double h) {
     for (int l = 0; l < W; ++l) {
@@ -190,20 +192,29 @@ struct LaneSolve {
   }
 };
 
+// Two register-wide solves side by side: each sweep of one is followed by the same sweep
+// of the other, two independent chains the processor overlaps, where one chain alone would
+// leave it waiting on each result. 2W lanes; the second set may be empty.
 template <int W>
 [[gnu::always_inline]] inline void solveLanes(const DriveTrainLane* lane, int count, double h, DriveResult* result) {
-  LaneSolve<W> solve;
-  solve.gather(lane, count, h);
+  LaneSolve<W> first, second;
+  const int firstCount = std::min(W, count), secondCount = count - firstCount;
+  first.gather(lane, firstCount, h);
+  second.gather(secondCount > 0 ? lane + W : lane, secondCount, h);  // none: repeats, writes nothing
   for (int iteration = 0; iteration < kIterations; ++iteration) {
-    for (int k = 0; k < 2; ++k) solve.sweepWheel(k);
+    for (int k = 0; k < 2; ++k) {
+      first.sweepWheel(k);
+      second.sweepWheel(k);
+    }
   }
-  solve.scatter(lane, count, h, result);
+  first.scatter(lane, firstCount, h, result);
+  if (secondCount > 0) second.scatter(lane + W, secondCount, h, result + W);
 }
 
-// Four lanes in one AVX register where the processor has AVX2 (the same bits: AVX2 has no
-// fused multiply-add); two SSE2 halves everywhere else.
+// Eight lanes, two AVX registers, where the processor has AVX2 (the same bits: AVX2 has
+// no fused multiply-add); four lanes, two SSE2 registers, everywhere else.
 #if defined(__x86_64__) && defined(__GNUC__)
-[[gnu::target("avx2")]] void solveFourLanes(const DriveTrainLane* lanes, int count, double h, DriveResult* results) {
+[[gnu::target("avx2")]] void solveAvx2Lanes(const DriveTrainLane* lanes, int count, double h, DriveResult* results) {
   solveLanes<4>(lanes, count, h, results);
 }
 bool hasFourLanes() {
@@ -211,7 +222,7 @@ bool hasFourLanes() {
   return __builtin_cpu_supports("avx2");
 }
 #else
-void solveFourLanes(const DriveTrainLane*, int, double, DriveResult*) {}
+void solveAvx2Lanes(const DriveTrainLane*, int, double, DriveResult*) {}
 bool hasFourLanes() { return false; }
 #endif
 
@@ -234,10 +245,10 @@ LaneWidth widestLanes() {
 void solveDriveTrains(const DriveTrainLane* lanes, int count, double physicsStep, DriveResult* results,
                       LaneWidth width) {
   if (width == LaneWidth::kFour && widestLanes() == LaneWidth::kFour && count > 0) {
-    return solveFourLanes(lanes, count, physicsStep, results);
+    return solveAvx2Lanes(lanes, count, physicsStep, results);
   }
-  for (int first = 0; first < count; first += 2) {
-    solveLanes<2>(lanes + first, std::min(2, count - first), physicsStep, results + first);
+  for (int first = 0; first < count; first += 4) {
+    solveLanes<2>(lanes + first, std::min(4, count - first), physicsStep, results + first);
   }
 }
 

@@ -75,10 +75,11 @@ struct DriveTrainLane {
 };
 
 /// Robots solved together by solveDriveTrains.
-inline constexpr int kDriveTrainLanes = 4;
+inline constexpr int kDriveTrainLanes = 8;
 
 /// How many robots one vector instruction serves: four with AVX2, two with SSE2 (every
-/// x86-64). Both give the same bits; the widest the processor has is the default.
+/// x86-64); a batch fills two registers of either. Both give the same bits; the widest
+/// the processor has is the default.
 enum class LaneWidth { kTwo, kFour };
 LaneWidth widestLanes();
 

@@ -278,18 +278,25 @@ TEST(DriveTrain, SimulationRobotCreepsAtAFrozenSlowSetPoint) {
 
 TEST(DriveTrain, BatchedSolveGivesEachRobotItsOwnSolveBitForBit) {
   std::printf("vector path here: %s\n", widestLanes() == LaneWidth::kFour ? "four lanes (AVX2)" : "two lanes");
-  // Four robots unlike each other (two floors, a locked wheel, a saturating launch, a
-  // sideways slide), stepped 200 times alone and as one batch: the same bits throughout.
+  // A batch of robots unlike each other (two floors, a locked wheel, a saturating launch,
+  // a sideways slide, a spin), stepped 200 times alone and as one batch: the same bits
+  // throughout.
   const DriveTrainParams grippy = makeDriveTrainParams(amigoBotType(), 0.8, 9.81, kH);
   const DriveTrainParams icy = makeDriveTrainParams(amigoBotType(), 0.1, 9.81, kH);
-  std::array<const DriveTrainParams*, kDriveTrainLanes> params{&grippy, &icy, &grippy, &icy};
-  std::array<WheelDrive, kDriveTrainLanes> drive{both(0.3), both(0.75), both(0.2), both(-0.4)};
-  drive[2].locked = {true, false};
-  drive[3].gain = {0.5, 1.0};
+  std::array<const DriveTrainParams*, kDriveTrainLanes> params{};
+  std::array<WheelDrive, kDriveTrainLanes> drive{};
   std::array<std::array<WheelState, 2>, kDriveTrainLanes> alone{}, batched{};
   std::array<ChassisVelocity, kDriveTrainLanes> velocity{};
+  for (int l = 0; l < kDriveTrainLanes; ++l) {
+    params[l] = l % 2 == 0 ? &grippy : &icy;
+    drive[l] = both(std::array<double, 4>{0.3, 0.75, 0.2, -0.4}[l % 4] * (l < 4 ? 1.0 : 0.5));
+  }
+  drive[2].locked = {true, false};
+  drive[6].locked = {false, true};
+  drive[3].gain = {0.5, 1.0};
   velocity[3].linear = Vec2(0.1, 0.35);  // sliding sideways
   velocity[1].angular = 0.8;
+  velocity[5].angular = -1.5;
   for (int step = 0; step < 200; ++step) {
     std::array<DriveTrainLane, kDriveTrainLanes> lanes;
     std::array<DriveResult, kDriveTrainLanes> together;
@@ -328,5 +335,6 @@ TEST(DriveTrain, BatchedSolveGivesEachRobotItsOwnSolveBitForBit) {
   }
   // The batch did work: the launch on ice slipped, the locked wheel stayed put.
   EXPECT_EQ(batched[2][0].spin, 0.0);
+  EXPECT_EQ(batched[6][1].spin, 0.0);
   EXPECT_GT(std::abs(batched[1][0].spin * icy.wheelRadius - velocity[1].linear.norm()), 0.0);
 }

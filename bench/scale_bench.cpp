@@ -5,7 +5,9 @@
 // memory (getrusage of the child) is that case's alone. Per case: load time (parse, graphs,
 // Box2D bodies), ns per robot-step of the simulation step (median of repetitions), the
 // real-time factor that gives, and peak resident memory.
-// Run:  build/bench/formsim_scale_bench [--max-robots=N] [--repetitions=R] [--threads=T] [--csv=FILE]
+// Run:  build/bench/formsim_scale_bench [--min-robots=N] [--max-robots=N] [--layout=sparse|crowded]
+//                                        [--repetitions=R] [--threads=T] [--csv=FILE]
+// (--min-robots, --max-robots and --layout pick cases, to profile one alone.)
 #include <formsim/engine/simulation.hpp>
 #include <formsim/scenarios/loader.hpp>
 
@@ -27,7 +29,8 @@ using namespace formsim;
 using Clock = std::chrono::steady_clock;
 
 struct Options {
-  long maxRobots = 100000;
+  long minRobots = 0, maxRobots = 100000;
+  std::string layout;  // empty: both
   int repetitions = 3;
   int threads = 1;
   std::string csv = "scale_bench.csv";
@@ -136,7 +139,9 @@ Options parseOptions(int argc, char** argv) {
   Options options;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    if (arg.rfind("--min-robots=", 0) == 0) options.minRobots = std::stol(arg.substr(13));
     if (arg.rfind("--max-robots=", 0) == 0) options.maxRobots = std::stol(arg.substr(13));
+    if (arg.rfind("--layout=", 0) == 0) options.layout = arg.substr(9);
     if (arg.rfind("--repetitions=", 0) == 0) options.repetitions = std::max(1, std::stoi(arg.substr(14)));
     if (arg.rfind("--threads=", 0) == 0) options.threads = std::max(1, std::stoi(arg.substr(10)));
     if (arg.rfind("--csv=", 0) == 0) options.csv = arg.substr(6);
@@ -153,8 +158,9 @@ int main(int argc, char** argv) {
   std::printf("%8s %8s %8s %10s %18s %12s %10s\n", "layout", "robots", "threads", "load s", "ns/robot-step",
               "x real time", "peak MB");
   for (const auto& [layout, spacing] : {std::pair{"sparse", 2.0}, std::pair{"crowded", 0.3}}) {
+    if (!options.layout.empty() && options.layout != layout) continue;
     for (long n : {10L, 100L, 1000L, 10000L, 100000L}) {
-      if (n > options.maxRobots) continue;
+      if (n < options.minRobots || n > options.maxRobots) continue;
       CaseResult r;
       double peakMb = 0.0;
       if (!runInChild(n, spacing, options, r, peakMb)) r.failed = 1;

@@ -30,8 +30,11 @@ double squaredDistanceOutside(const Vec2& p, const OrientedBox& box) {
 }  // namespace
 
 OrientedBox chassisBox(const Eigen::Vector3d& axlePose, double length, double width, double axleOffset) {
-  const Vec2 axis(std::cos(axlePose.z()), std::sin(axlePose.z()));
-  return {axlePose.head<2>() - axleOffset * axis, axis, {0.5 * length, 0.5 * width}};
+  return chassisBox(axlePose.head<2>(), headingAxis(axlePose.z()), length, width, axleOffset);
+}
+
+OrientedBox chassisBox(const Vec2& axle, const Vec2& axis, double length, double width, double axleOffset) {
+  return {axle - axleOffset * axis, axis, {0.5 * length, 0.5 * width}};
 }
 
 double circumradius(const OrientedBox& box) { return box.half.norm(); }
@@ -58,7 +61,10 @@ double boxDistance(const OrientedBox& a, const OrientedBox& b) {
 
 double separationAlongCentres(const OrientedBox& a, const OrientedBox& b) {
   const Vec2 gap = b.centre - a.centre;
-  const double distance = gap.norm();
+  return separationAlong(a, b, gap, gap.norm());
+}
+
+double separationAlong(const OrientedBox& a, const OrientedBox& b, const Vec2& gap, double distance) {
   if (distance == 0.0) return -std::numeric_limits<double>::infinity();
   const Vec2 direction = gap / distance;
   return distance - radiusAlong(a, direction) - radiusAlong(b, direction);

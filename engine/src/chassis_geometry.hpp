@@ -18,6 +18,9 @@ struct OrientedBox {
 /// The chassis of a robot whose axle centre is at pose (x, y, heading), with the
 /// chassis centre `axleOffset` behind the axle (RobotTypeDef's convention).
 OrientedBox chassisBox(const Eigen::Vector3d& axlePose, double length, double width, double axleOffset);
+/// The same, from the axle centre and the unit heading (headingAxis of the heading), for a
+/// caller that has the heading's cosine and sine already.
+OrientedBox chassisBox(const Vec2& axle, const Vec2& axis, double length, double width, double axleOffset);
 
 /// The radius of the smallest circle about the box's centre that holds it.
 double circumradius(const OrientedBox& box);
@@ -32,6 +35,8 @@ double boxDistance(const OrientedBox& a, const OrientedBox& b);
 /// the shadows overlap): a lower bound on boxDistance, and for boxes side by side a much
 /// closer one than the distance of their circumcircles.
 double separationAlongCentres(const OrientedBox& a, const OrientedBox& b);
+/// The same, given the gap between the centres (b's less a's) and its length.
+double separationAlong(const OrientedBox& a, const OrientedBox& b, const Vec2& gap, double distance);
 
 /// Signed distance from a point to a shape (negative inside), and the unit outward
 /// direction in which it grows fastest there.

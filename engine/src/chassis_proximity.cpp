@@ -33,29 +33,30 @@ double ChassisProximity::nearestTo(std::size_t i) const {
         const auto j = static_cast<std::size_t>(other);
         if (j == i) return;
         // Two lower bounds, cheap then closer: the centres' distance less both reaches
-        // (most pairs stop here), then the boxes' separation along the line between
-        // them. The second is kept a margin above rounding, so that a pair whose exact
-        // distance ties the best so far is still measured and the minimum's bits do not
-        // depend on the order of the search.
-        if ((centres_[j] - centres_[i]).norm() - reach - reach_[j] >= best) return;
-        if (separationAlongCentres(boxes_[i], boxes_[j]) - kBoundMargin >= best) return;
+        // (most pairs stop here; compared squared, with no root), then the boxes'
+        // separation along the line between them. Both are kept a margin above rounding,
+        // so that a pair whose exact distance ties the best so far is still measured and
+        // the minimum's bits do not depend on the order of the search.
+        const Vec2 gap = centres_[j] - centres_[i];
+        const double farEnough = best + reach + reach_[j] + kBoundMargin;  // inf until a first
+        if (gap.squaredNorm() >= farEnough * farEnough) return;
+        if (separationAlong(boxes_[i], boxes_[j], gap, gap.norm()) - kBoundMargin >= best) return;
         best = std::min(best, boxDistance(boxes_[i], boxes_[j]));
       },
       [&](double bound) { return bound - reach - maxReach_ >= best; });
   return best;
 }
 
+void ChassisProximity::place(std::size_t i, const RobotRecord& rec, const Vec2& axis) {
+  absent_[i] = !rec.present;
+  if (!rec.present) return;
+  boxes_[i] = chassisBox(rec.pose.head<2>(), axis, length_[i], width_[i], axleOffset_[i]);
+  centres_[i] = boxes_[i].centre;
+}
+
 void ChassisProximity::measure(SampleRecord& record, RobotParallel& parallel) {
   const std::size_t n = record.robots.size();
-  int present = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const RobotRecord& rec = record.robots[i];
-    absent_[i] = !rec.present;
-    if (!rec.present) continue;
-    boxes_[i] = chassisBox(rec.pose, length_[i], width_[i], axleOffset_[i]);
-    centres_[i] = boxes_[i].centre;
-    ++present;
-  }
+  const auto present = static_cast<int>(std::count(absent_.begin(), absent_.end(), 0));
   double team = std::numeric_limits<double>::quiet_NaN();
   if (present >= 2) {
     // About a cell per chassis: a nearest-neighbour search then stops a ring or two out

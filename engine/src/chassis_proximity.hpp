@@ -19,9 +19,14 @@ class ChassisProximity {
  public:
   explicit ChassisProximity(const std::vector<RobotDef>& robots);
 
-  /// Reads each robot's true pose and `present` from `record`; writes its nearestChassis
-  /// and the team's minChassisDistance, and keeps the run's minima. Robots' searches run
-  /// on `parallel`'s threads (each only reads the grid); the minima are taken in order.
+  /// Puts robot i's chassis where its record says (true pose and `present`), heading
+  /// along `axis` (headingAxis of the pose's heading). Every robot is placed before each
+  /// measure(); robots may be placed from different threads at once.
+  void place(std::size_t i, const RobotRecord& rec, const Vec2& axis);
+
+  /// Writes each placed robot's nearestChassis and the team's minChassisDistance into
+  /// `record`, and keeps the run's minima. Robots' searches run on `parallel`'s threads
+  /// (each only reads the grid); the minima are taken in order.
   void measure(SampleRecord& record, RobotParallel& parallel);
 
   /// m, the run's minimum; NaN before two chassis were ever in the world.

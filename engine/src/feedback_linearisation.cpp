@@ -6,12 +6,19 @@
 namespace formsim::engine {
 
 Vec2 handPoint(const Eigen::Vector3d& axlePose, double d) {
-  return {axlePose.x() + d * std::cos(axlePose.z()), axlePose.y() + d * std::sin(axlePose.z())};
+  return handPoint(axlePose.head<2>(), headingAxis(axlePose.z()), d);
+}
+
+Vec2 handPoint(const Vec2& axle, const Vec2& axis, double d) {
+  return {axle.x() + d * axis.x(), axle.y() + d * axis.y()};
 }
 
 UnicycleCommand lineariseHandPoint(const Vec2& u, double heading, double d) {
-  const double c = std::cos(heading);
-  const double s = std::sin(heading);
+  return lineariseHandPoint(u, headingAxis(heading), d);
+}
+
+UnicycleCommand lineariseHandPoint(const Vec2& u, const Vec2& axis, double d) {
+  const double c = axis.x(), s = axis.y();
   return {c * u.x() + s * u.y(), (-s * u.x() + c * u.y()) / d};
 }
 

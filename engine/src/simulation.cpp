@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstring>
 
 namespace formsim::engine {
 
@@ -47,11 +48,18 @@ Simulation::Simulation(SimulationDef def) : state_(std::make_unique<State>(std::
   s.seams.controlLinks.assign(s.def.controlGraph.edgeCount(), LinkSeam{});
   s.robots.resize(static_cast<std::size_t>(n));
   std::vector<RobotMessage> initial(static_cast<std::size_t>(n));
+  std::vector<std::size_t> driveOf(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const RobotDef& def = s.def.robots[i];
     RobotRuntime& r = s.robots[i];
     r.body = s.physics.addRobot(def.type, def.startPose, i);
-    r.drive = makeDriveTrainParams(def.type, s.def.world.floorFriction, s.def.world.gravity, s.def.physicsStep);
+    const DriveTrainParams drive =
+        makeDriveTrainParams(def.type, s.def.world.floorFriction, s.def.world.gravity, s.def.physicsStep);
+    // A run of robots of one type (the usual team) shares one copy: it stays in the cache.
+    if (s.driveParams.empty() || std::memcmp(&drive, &s.driveParams.back(), sizeof drive) != 0) {
+      s.driveParams.push_back(drive);
+    }
+    driveOf[i] = s.driveParams.size() - 1;
     r.odometry = Odometry(def.startPose, def.type.wheelDiameter / 2, def.type.wheelBase, def.type.encoderTicksPerRev,
                           calibrationErrors(s.def, i));
     r.motor = MotorModel(s.def.execution.motors);
@@ -62,6 +70,8 @@ Simulation::Simulation(SimulationDef def) : state_(std::make_unique<State>(std::
     s.seams.robots[i].present = def.active;
     initial[i].xi = r.xi;
   }
+  for (int i = 0; i < n; ++i) s.robots[i].drive = &s.driveParams[driveOf[i]];  // now that it stays put
+  s.inWorld.assign(static_cast<std::size_t>(n), 0);
   s.physics.world().SetContactListener(&s.contacts);
   if (s.def.safety.enabled) s.safety.emplace(s.def.safety, s.def.world, s.def.robots);
   s.record.safetyLayer = s.def.safety.enabled;
@@ -101,6 +111,7 @@ bool Simulation::advance(SampleHook* hook) {
   // k-1 are delivered after the faults of sample k, so a fault keyed to k acts on them.
   if (hook) hook->beforeSample(*this);  // faults
   s.refreshTopology();                  // effective graphs, spanning-tree verdict
+  s.takePresence();                     // who is in the world for this sample's physics steps
   if (s.onRobotClocks) return s.advanceOnRobotClocks();  // the same phases on each robot's clock
   s.communicate();                      // deliver (xi_j[k], xidot_j[k-1], e_j[k-1])
   s.sense();                            // odometry and the true pose at kT
@@ -232,13 +243,14 @@ void Simulation::State::controlRobot(std::size_t i) {
     if (inboxes[e].fresh) neighbourErrors.push_back({inboxes[e].message.trackingError, in[e].weight});
   }
   const double d = robotDef.type.handOffset;
-  const ControlOutput out =
-      formationControl(r.xi, r.xidot, robotDef.offset, handPoint(r.sensedPose, d), robotDef.alpha, neighbourErrors);
+  const Vec2 axis = headingAxis(r.sensedPose.z());
+  const ControlOutput out = formationControl(r.xi, r.xidot, robotDef.offset, handPoint(r.sensedPose.head<2>(), axis, d),
+                                             robotDef.alpha, neighbourErrors);
   r.error = out.error;
   // The safety layer changes u_i, never e_i: the neighbours' coupling sees the true error.
   const Vec2 command = safety ? filterCommand(i, out.command) : out.command;
   const WheelSpeeds wheels =
-      wheelSpeeds(lineariseHandPoint(command, r.sensedPose.z(), d), robotDef.type.wheelBase,
+      wheelSpeeds(lineariseHandPoint(command, axis, d), robotDef.type.wheelBase,
                   robotDef.type.maxWheelSpeed * seam.topSpeedScale);
   r.wheelDrive.setPoint = {wheels.left, wheels.right};
   RobotRecord& rec = record.robots[i];
@@ -298,7 +310,9 @@ void Simulation::State::recordRobot(std::size_t i, const Eigen::Matrix2d& refere
   rec.present = seams.robots[i].present;
   rec.isolated = r.isolated && rec.alive;
   rec.pose = axlePoseOf(r.body, robotDef.type.axleOffset);
-  rec.handPoint = handPoint(rec.pose, d);
+  const Vec2 axis = headingAxis(rec.pose.z());
+  rec.handPoint = handPoint(rec.pose.head<2>(), axis, d);
+  proximity.place(i, rec, axis);
   rec.odometryPose = r.sensedPose;
   rec.odometryHandPoint = handPoint(r.sensedPose, d);
   rec.estimate = onRobotClocks ? estimateAtRecord(i) : r.xi;
@@ -308,7 +322,7 @@ void Simulation::State::recordRobot(std::size_t i, const Eigen::Matrix2d& refere
   rec.estimationErrorRad = wrapAngle(reference.xi.z() - rec.estimate.z());
   rec.trackingError = (rec.handPoint - rec.trueDesiredPoint).norm();
   for (int w = 0; w < 2; ++w) {
-    rec.wheelSpeed[w] = r.wheels[w].spin * r.drive.wheelRadius;
+    rec.wheelSpeed[w] = r.wheels[w].spin * r.drive->wheelRadius;
     rec.wheelSlip[w] = r.slip[w];
   }
   if (!rec.alive) return;

@@ -16,6 +16,11 @@ void Simulation::State::issueMotorCommands() {
   });
 }
 
+void Simulation::State::takePresence() {
+  // Faults and a live session change seams between samples, never during one.
+  for (std::size_t i = 0; i < robots.size(); ++i) inWorld[i] = seams.robots[i].present;
+}
+
 void Simulation::State::actuate() {
   // Each robot pushes only its own body, so the robots' drive trains run in parallel, a
   // batch of neighbouring robots at a time; Box2D's step that follows stays on this thread.
@@ -28,7 +33,7 @@ void Simulation::State::actuate() {
     int count = 0;
     for (std::size_t i = batch * lanes; i < std::min(n, (batch + 1) * lanes); ++i) {
       RobotRuntime& r = robots[i];
-      if (!seams.robots[i].present) continue;
+      if (!inWorld[i]) continue;
       const b2Vec2 v = r.body->GetLinearVelocity();
       const b2Rot& q = r.body->GetTransform().q;
       // Modelled motors (section 7.4) take the commanded set point late and at a bounded rate.
@@ -36,7 +41,7 @@ void Simulation::State::actuate() {
         shaped[count] = r.wheelDrive;
         shaped[count].setPoint = r.motor.setPointAt(static_cast<double>(step) * h, h);
       }
-      lane[count] = {&r.drive, q.c, q.s, {{v.x, v.y}, r.body->GetAngularVelocity()}, &r.wheels,
+      lane[count] = {r.drive, q.c, q.s, {{v.x, v.y}, r.body->GetAngularVelocity()}, &r.wheels,
                      motorsModelled ? &shaped[count] : &r.wheelDrive};
       robot[count++] = i;
     }

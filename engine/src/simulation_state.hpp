@@ -35,10 +35,14 @@ namespace formsim::engine {
 
 // Per robot, everything that changes while the simulation runs.
 struct RobotRuntime {
+  // First what every physics step reads and writes (simulation_actuation.cpp), side by
+  // side: in a team too large for the cache, each robot's step then misses on two lines
+  // of it, not five.
   b2Body* body = nullptr;
-  DriveTrainParams drive;
+  const DriveTrainParams* drive = nullptr;  // one of State::driveParams
   std::array<WheelState, 2> wheels;
   WheelDrive wheelDrive;
+  std::array<double, 2> slip{0.0, 0.0};
   Odometry odometry;
   Eigen::Vector3d sensedPose{0.0, 0.0, 0.0};  // what the controller believes
   Eigen::Vector3d accumulatedDrift{0.0, 0.0, 0.0};
@@ -48,7 +52,6 @@ struct RobotRuntime {
   Role role = Role::kSimple;
   bool becameLeader = false;
   bool isolated = false;
-  std::array<double, 2> slip{0.0, 0.0};
   Random noise;
   std::array<MetricAccumulator, 3> metrics;  // estimation m, estimation rad, tracking
   // The execution model (section 7): the robot's clock, what it read at its last sample,
@@ -75,6 +78,8 @@ struct Simulation::State {
   CommunicationLayer communication;
   Seams seams;
   std::vector<RobotRuntime> robots;
+  std::vector<DriveTrainParams> driveParams;  // robots of one type share theirs
+  std::vector<char> inWorld;  // each robot's seams' `present`, taken once per sample for its physics steps
   std::vector<FormationPair> pairs;
   std::vector<double> pairErrors;  // scratch: |distance - desired| per pair, negative: not counted
   std::optional<ReferenceSample> referenceOverride;
@@ -135,6 +140,7 @@ struct Simulation::State {
   void control();
   void controlRobot(std::size_t i);
   void issueMotorCommands();
+  void takePresence();
   void reportIsolation();
   /// xi_i as robot i believes it at the record time: its last estimate, carried on at its
   /// rate over its own clock's time since (robot clocks only).

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
+
 namespace formsim::engine {
 
 /// (x m, y m, theta rad). A plain Eigen vector so that the consensus sums read like the paper.
@@ -21,5 +23,9 @@ Eigen::Matrix2d rotation(double angle);
 
 /// S = [[0,-1],[1,0]]: rotation by +pi/2, so that d/dt R(theta) = thetadot * S R(theta).
 inline Vec2 perpendicular(const Vec2& v) { return {-v.y(), v.x()}; }
+
+/// (cos phi, sin phi): the unit vector along a heading. Worked out once per pose and
+/// passed on, since its cosine and sine are most of what a pose costs to use.
+inline Vec2 headingAxis(double heading) { return {std::cos(heading), std::sin(heading)}; }
 
 }  // namespace formsim::engine

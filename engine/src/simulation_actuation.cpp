@@ -31,6 +31,7 @@ void Simulation::State::actuate() {
     WheelDrive shaped[kDriveTrainLanes];
     std::size_t robot[kDriveTrainLanes];
     int count = 0;
+    prefetchBatch(batch + 1);
     for (std::size_t i = batch * lanes; i < std::min(n, (batch + 1) * lanes); ++i) {
       RobotRuntime& r = robots[i];
       if (!inWorld[i]) continue;
@@ -49,6 +50,24 @@ void Simulation::State::actuate() {
     solveDriveTrains(lane, count, h, result);
     for (int l = 0; l < count; ++l) applyDrive(robots[robot[l]], result[l]);
   });
+}
+
+void Simulation::State::prefetchBatch(std::size_t batch) const {
+  // A team too large for the cache waits on memory for each robot's bodies: ask for the
+  // next batch's Box2D bodies (pose and velocity, the first two lines) while this batch is
+  // solved, and for the batch after it's runtime state, whose body pointers that needs.
+  const std::size_t n = robots.size(), lanes = kDriveTrainLanes;
+  for (std::size_t i = batch * lanes; i < std::min(n, (batch + 1) * lanes); ++i) {
+    const char* body = reinterpret_cast<const char*>(robots[i].body);
+    __builtin_prefetch(body);
+    __builtin_prefetch(body + 64);
+  }
+  for (std::size_t i = (batch + 1) * lanes; i < std::min(n, (batch + 2) * lanes); ++i) {
+    const char* state = reinterpret_cast<const char*>(&robots[i]);
+    __builtin_prefetch(state);
+    __builtin_prefetch(state + 64);
+    __builtin_prefetch(state + 128);
+  }
 }
 
 void Simulation::State::applyDrive(RobotRuntime& r, const DriveResult& result) {

@@ -141,6 +141,7 @@ struct Simulation::State {
   void controlRobot(std::size_t i);
   void issueMotorCommands();
   void takePresence();
+  void prefetchBatch(std::size_t batch) const;  // of actuate's batches
   void reportIsolation();
   /// xi_i as robot i believes it at the record time: its last estimate, carried on at its
   /// rate over its own clock's time since (robot clocks only).

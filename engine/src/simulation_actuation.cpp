@@ -31,7 +31,7 @@ void Simulation::State::actuate() {
     WheelDrive shaped[kDriveTrainLanes];
     std::size_t robot[kDriveTrainLanes];
     int count = 0;
-    prefetchBatch(batch + 1);
+    prefetchBatch(batch);
     for (std::size_t i = batch * lanes; i < std::min(n, (batch + 1) * lanes); ++i) {
       RobotRuntime& r = robots[i];
       if (!inWorld[i]) continue;
@@ -53,16 +53,18 @@ void Simulation::State::actuate() {
 }
 
 void Simulation::State::prefetchBatch(std::size_t batch) const {
-  // A team too large for the cache waits on memory for each robot's bodies: ask for the
-  // next batch's Box2D bodies (pose and velocity, the first two lines) while this batch is
-  // solved, and for the batch after it's runtime state, whose body pointers that needs.
+  // A team too large for the cache waits on memory for each robot's Box2D body: ask for
+  // the bodies (pose and velocity, their first two lines) of a batch a little ahead while
+  // this one is solved, and further ahead for the runtime state that holds their pointers.
+  constexpr std::size_t kBodiesAhead = 2, kStateAhead = 4;
   const std::size_t n = robots.size(), lanes = kDriveTrainLanes;
-  for (std::size_t i = batch * lanes; i < std::min(n, (batch + 1) * lanes); ++i) {
+  const std::size_t bodies = (batch + kBodiesAhead) * lanes, states = (batch + kStateAhead) * lanes;
+  for (std::size_t i = bodies; i < std::min(n, bodies + lanes); ++i) {
     const char* body = reinterpret_cast<const char*>(robots[i].body);
     __builtin_prefetch(body);
     __builtin_prefetch(body + 64);
   }
-  for (std::size_t i = (batch + 1) * lanes; i < std::min(n, (batch + 2) * lanes); ++i) {
+  for (std::size_t i = states; i < std::min(n, states + lanes); ++i) {
     const char* state = reinterpret_cast<const char*>(&robots[i]);
     __builtin_prefetch(state);
     __builtin_prefetch(state + 64);

@@ -40,6 +40,14 @@ template <typename Lanes>
   accumulated = next;
 }
 
+// Whether any lane of a comparison's result is set (all ones).
+template <typename Mask>
+[[gnu::always_inline]] inline bool anyLane(const Mask& mask) {
+  std::int64_t any = 0;
+  for (std::size_t l = 0; l < sizeof(Mask) / sizeof(std::int64_t); ++l) any |= mask[l];
+  return any != 0;
+}
+
 }  // namespace
 
 DriveTrainParams makeDriveTrainParams(const RobotTypeDef& type, double floorFriction,
@@ -160,12 +168,14 @@ struct LaneSolve {
     Lanes nextSide = sideways[k] - contactY * sidewaysMass[k];
     const Lanes magnitude2 = nextLong * nextLong + nextSide * nextSide;
     const LaneMask sliding = magnitude2 > grip2;
-    Lanes scale = Lanes{} + 1.0;
-    for (int l = 0; l < W; ++l) {
-      if (sliding[l]) scale[l] = grip[l] / std::sqrt(magnitude2[l]);  // roots only where needed
+    if (anyLane(sliding)) {  // one test for the batch: a tyre rarely slides
+      Lanes scale = Lanes{} + 1.0;
+      for (int l = 0; l < W; ++l) {
+        if (sliding[l]) scale[l] = grip[l] / std::sqrt(magnitude2[l]);  // roots only where needed
+      }
+      nextLong *= scale;
+      nextSide *= scale;
     }
-    nextLong *= scale;
-    nextSide *= scale;
     const Lanes dLong = nextLong - longitudinal[k];
     const Lanes dSide = nextSide - sideways[k];
     longitudinal[k] = nextLong;

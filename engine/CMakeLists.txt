@@ -27,6 +27,7 @@ add_library(formsim_engine STATIC
   src/safety_filter.cpp
   src/simulation.cpp
   src/simulation_actuation.cpp
+  src/simulation_record.cpp
   src/simulation_views.cpp
   src/simulation_collisions.cpp
   src/execution_def.cpp

@@ -114,13 +114,17 @@ bool Simulation::advance(SampleHook* hook) {
   s.takePresence();                     // who is in the world for this sample's physics steps
   if (s.onRobotClocks) return s.advanceOnRobotClocks();  // the same phases on each robot's clock
   s.communicate();                      // deliver (xi_j[k], xidot_j[k-1], e_j[k-1])
-  s.sense();                            // odometry and the true pose at kT
-  s.estimate();                         // xidot_i[k], eq. 3
-  s.reportIsolation();                  // events when followers lose or regain all neighbours
-  if (s.safety) s.senseForSafety();     // the bodies each robot's safety layer senses
-  s.control();                          // u_i, e_i, wheel set points, eq. 4; the safety layer
-  if (s.motorsModelled) s.issueMotorCommands();  // to the motors, through their latency
-  s.recordSample();                     // metrics at kT
+  if (s.safety) {
+    s.sense();                          // odometry and the true pose at kT
+    s.estimate();                       // xidot_i[k], eq. 3
+    s.reportIsolation();                // events when followers lose or regain all neighbours
+    s.senseForSafety();                 // the bodies each robot's safety layer senses
+    s.control();                        // u_i, e_i, wheel set points, eq. 4; the safety layer
+    if (s.motorsModelled) s.issueMotorCommands();  // to the motors, through their latency
+    s.recordSample();                   // metrics at kT
+  } else {
+    s.sampleRobotByRobot();             // the same phases, each robot through all in turn
+  }
   if (s.stopIfNotFinite()) return false;  // an overflowed state never reaches the physics
   s.broadcast();                        // xi_i[k+1] = xi_i[k] + T xidot_i[k]; send
   for (int i = 0; i < s.def.stepsPerSample; ++i) {
@@ -164,6 +168,26 @@ void Simulation::State::senseRobot(std::size_t i, double sinceStep) {
                             r.noise.normal() * seam.odometryNoise.z());
   }
   r.sensedPose = pose;
+}
+
+void Simulation::State::sampleRobotByRobot() {
+  // Without the safety layer (which senses every robot's pose before any robot's control),
+  // no phase of a robot reads what a phase of another robot wrote in this sample: each
+  // hears its neighbours through the messages already delivered. So each robot goes
+  // through sensing, estimation, control and its record in one pass, and its state is
+  // fetched from memory once rather than once a phase; the results are the same.
+  const double t = static_cast<double>(sample) * period();
+  reference = referenceAt(t);
+  const RecordFrame frame = beginRecord();
+  parallel.forEach(robots.size(), [&](std::size_t i) {
+    senseRobot(i, 0.0);
+    estimateRobot(i, reference);
+    controlRobot(i);
+    if (motorsModelled) robots[i].motor.command(t, robots[i].wheelDrive.setPoint);
+    recordRobot(i, frame);
+  });
+  reportIsolation();
+  recordTeam(frame);
 }
 
 void Simulation::State::estimate() {
@@ -257,78 +281,6 @@ void Simulation::State::controlRobot(std::size_t i) {
   rec.desiredPoint = out.desiredPoint;
   rec.command = command;
   rec.safetyCorrection = (command - out.command).norm();
-}
-
-void Simulation::State::recordSample() {
-  const double t = static_cast<double>(sample) * period();
-  const bool settled = t >= def.settleTime;
-  record.sample = sample;
-  record.t = t;
-  record.reference = reference;
-  const Eigen::Matrix2d referenceRotation = rotation(reference.xi.z());
-  parallel.forEach(robots.size(), [&](std::size_t i) { recordRobot(i, referenceRotation, settled); });
-  // The team's maxima in robot order, on one thread.
-  TeamSample team;
-  for (const RobotRecord& rec : record.robots) {
-    if (!rec.alive) continue;
-    team.estimationError = std::max(team.estimationError, rec.estimationError);
-    team.estimationErrorRad = std::max(team.estimationErrorRad, std::abs(rec.estimationErrorRad));
-    team.trackingError = std::max(team.trackingError, rec.trackingError);
-    ++team.liveRobots;
-  }
-  // Each pair's error on the robot threads (the reads are scattered over the team), then
-  // their sum in pair order on this one, so the mean has the same bits for any count.
-  pairErrors.resize(pairs.size());
-  parallel.forEach(pairs.size(), [this](std::size_t k) {
-    const FormationPair& p = pairs[k];
-    const RobotRecord &a = record.robots[p.a], &b = record.robots[p.b];
-    pairErrors[k] = a.alive && b.alive ? std::abs((a.handPoint - b.handPoint).norm() - p.desiredDistance) : -1.0;
-  });
-  double pairSum = 0.0;
-  int pairCount = 0;
-  for (const double error : pairErrors) {
-    if (error < 0.0) continue;
-    pairSum += error;
-    ++pairCount;
-  }
-  team.formationError = pairCount > 0 ? pairSum / pairCount : 0.0;
-  record.team = team;
-  contacts.fillSample(record);  // contacts of the period before t
-  proximity.measure(record, parallel);  // the chassis' distances at t
-  if (team.liveRobots > 0) {
-    for (Metric m : kAllMetrics) teamMetrics[static_cast<int>(m)].add(team.value(m), settled);
-  }
-}
-
-void Simulation::State::recordRobot(std::size_t i, const Eigen::Matrix2d& referenceRotation, bool settled) {
-  RobotRuntime& r = robots[i];
-  const RobotDef& robotDef = def.robots[i];
-  RobotRecord& rec = record.robots[i];
-  const double d = robotDef.type.handOffset;
-  rec.role = r.role;
-  rec.alive = inTeam(static_cast<int>(i));
-  rec.present = seams.robots[i].present;
-  rec.isolated = r.isolated && rec.alive;
-  rec.pose = axlePoseOf(r.body, robotDef.type.axleOffset);
-  const Vec2 axis = headingAxis(rec.pose.z());
-  rec.handPoint = handPoint(rec.pose.head<2>(), axis, d);
-  proximity.place(i, rec, axis);
-  rec.odometryPose = r.sensedPose;
-  rec.odometryHandPoint = handPoint(r.sensedPose, d);
-  rec.estimate = onRobotClocks ? estimateAtRecord(i) : r.xi;
-  rec.estimateRate = r.xidot;
-  rec.trueDesiredPoint = reference.xi.head<2>() + referenceRotation * robotDef.offset;
-  rec.estimationError = (reference.xi.head<2>() - rec.estimate.head<2>()).norm();
-  rec.estimationErrorRad = wrapAngle(reference.xi.z() - rec.estimate.z());
-  rec.trackingError = (rec.handPoint - rec.trueDesiredPoint).norm();
-  for (int w = 0; w < 2; ++w) {
-    rec.wheelSpeed[w] = r.wheels[w].spin * r.drive->wheelRadius;
-    rec.wheelSlip[w] = r.slip[w];
-  }
-  if (!rec.alive) return;
-  r.metrics[0].add(rec.estimationError, settled);
-  r.metrics[1].add(rec.estimationErrorRad, settled);
-  r.metrics[2].add(rec.trackingError, settled);
 }
 
 bool Simulation::State::stopIfNotFinite() {

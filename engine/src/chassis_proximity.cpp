@@ -1,6 +1,7 @@
 #include "chassis_proximity.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace formsim::engine {
@@ -27,23 +28,45 @@ ChassisProximity::ChassisProximity(const std::vector<RobotDef>& robots) {
 double ChassisProximity::nearestTo(std::size_t i) const {
   double best = std::numeric_limits<double>::infinity();
   const double reach = reach_[i];
+  // Two lower bounds, cheap then closer: the centres' distance less both reaches (most
+  // pairs stop here; compared squared, with no root), then the boxes' separation along
+  // the line between them. Both are kept a margin above rounding, so that a pair whose
+  // exact distance ties the best so far is still measured and the minimum's bits do not
+  // depend on the order of the search. A ring's candidates wait, and the one with the
+  // closest bound is measured first: most often it is the nearest, and its distance rules
+  // out the rest by their bounds.
+  constexpr int kWaiting = 16;
+  std::array<std::pair<double, int>, kWaiting> waiting;  // (separation bound, robot)
+  int count = 0;
+  const auto measure = [&](double bound, int j) {
+    if (bound < best) best = std::min(best, boxDistance(boxes_[i], boxes_[static_cast<std::size_t>(j)]));
+  };
   grid_.forEachOutwards(
       centres_[i],
       [&](int other) {
         const auto j = static_cast<std::size_t>(other);
         if (j == i) return;
-        // Two lower bounds, cheap then closer: the centres' distance less both reaches
-        // (most pairs stop here; compared squared, with no root), then the boxes'
-        // separation along the line between them. Both are kept a margin above rounding,
-        // so that a pair whose exact distance ties the best so far is still measured and
-        // the minimum's bits do not depend on the order of the search.
         const Vec2 gap = centres_[j] - centres_[i];
         const double farEnough = best + reach + reach_[j] + kBoundMargin;  // inf until a first
         if (gap.squaredNorm() >= farEnough * farEnough) return;
-        if (separationAlong(boxes_[i], boxes_[j], gap, gap.norm()) - kBoundMargin >= best) return;
-        best = std::min(best, boxDistance(boxes_[i], boxes_[j]));
+        const double bound = separationAlong(boxes_[i], boxes_[j], gap, gap.norm()) - kBoundMargin;
+        if (count < kWaiting) {
+          waiting[static_cast<std::size_t>(count++)] = {bound, other};
+        } else {
+          measure(bound, other);  // a crowded ring: the rest in the order found
+        }
       },
-      [&](double bound) { return bound - reach - maxReach_ >= best; });
+      [&](double bound) {
+        if (count > 0) {
+          const auto first = std::min_element(waiting.begin(), waiting.begin() + count);
+          measure(first->first, first->second);
+          for (int k = 0; k < count; ++k) {
+            if (waiting[static_cast<std::size_t>(k)] != *first) measure(waiting[k].first, waiting[k].second);
+          }
+          count = 0;
+        }
+        return bound - reach - maxReach_ >= best;
+      });
   return best;
 }
 

@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 
@@ -25,6 +26,23 @@ RobotParallel::RobotParallel(int threads) : threads_(threads) {
 }
 
 RobotParallel::~RobotParallel() = default;
+
+void RobotParallel::alongside(const std::function<void()>& background, const std::function<void()>& foreground) {
+  if (!arena_) {
+    background();
+    foreground();
+    return;
+  }
+  // Both in one visit to the arena: the background task waits in this thread's queue,
+  // where the other thread takes it (the oldest task is what another thread steals),
+  // while this one goes straight on to the foreground.
+  arena_->arena.execute([&] {
+    tbb::task_group group;
+    group.run(background);
+    foreground();
+    group.wait();
+  });
+}
 
 void RobotParallel::runRanges(std::size_t count, RangeFunction run, const void* context) {
   // Small tasks, taken by work stealing, not a fixed split: on a machine shared with other

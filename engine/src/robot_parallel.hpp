@@ -5,6 +5,7 @@
 // results do not depend on the thread count, nor on which thread ran which robot.
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 
 namespace formsim::engine {
@@ -32,6 +33,11 @@ class RobotParallel {
     };
     runRanges(count, run, &body);
   }
+
+  /// Runs background() on another thread while foreground() runs on this one, and
+  /// returns when both have; with one thread, background() first. Either may call
+  /// forEach; neither may touch what the other writes.
+  void alongside(const std::function<void()>& background, const std::function<void()>& foreground);
 
   /// Below this many robots a task costs more to hand over than its robots take.
   static constexpr std::size_t kMinRobotsPerTask = 64;

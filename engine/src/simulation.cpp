@@ -121,16 +121,25 @@ bool Simulation::advance(SampleHook* hook) {
     s.senseForSafety();                 // the bodies each robot's safety layer senses
     s.control();                        // u_i, e_i, wheel set points, eq. 4; the safety layer
     if (s.motorsModelled) s.issueMotorCommands();  // to the motors, through their latency
-    s.recordSample();                   // metrics at kT
+    s.frame = s.recordRobots();         // each robot's record at kT
   } else {
-    s.sampleRobotByRobot();             // the same phases, each robot through all in turn
+    s.frame = s.sampleRobotByRobot();   // the same phases, each robot through all in turn
   }
-  if (s.stopIfNotFinite()) return false;  // an overflowed state never reaches the physics
-  s.broadcast();                        // xi_i[k+1] = xi_i[k] + T xidot_i[k]; send
-  for (int i = 0; i < s.def.stepsPerSample; ++i) {
-    s.actuate();                        // motors and tyres
-    s.stepPhysics();                    // Box2D: contacts, integration; contact events
+  s.recordTeam();                       // the team's maxima; contacts of the period before kT
+  if (s.stopIfNotFinite()) {            // an overflowed state never reaches the physics
+    s.recordTeamFromRecord(s.frame);
+    return false;
   }
+  // The formation error and the chassis' distances need only this record: another
+  // thread works them out while this one steps the physics (with one thread, first).
+  s.parallel.alongside([&s] { s.recordTeamFromRecord(s.frame); },
+                       [&s] {
+                         s.broadcast();  // xi_i[k+1] = xi_i[k] + T xidot_i[k]; send
+                         for (int i = 0; i < s.def.stepsPerSample; ++i) {
+                           s.actuate();      // motors and tyres
+                           s.stepPhysics();  // Box2D: contacts, integration; contact events
+                         }
+                       });
   ++s.sample;
   return true;
 }
@@ -170,7 +179,7 @@ void Simulation::State::senseRobot(std::size_t i, double sinceStep) {
   r.sensedPose = pose;
 }
 
-void Simulation::State::sampleRobotByRobot() {
+Simulation::State::RecordFrame Simulation::State::sampleRobotByRobot() {
   // Without the safety layer (which senses every robot's pose before any robot's control),
   // no phase of a robot reads what a phase of another robot wrote in this sample: each
   // hears its neighbours through the messages already delivered. So each robot goes
@@ -187,7 +196,7 @@ void Simulation::State::sampleRobotByRobot() {
     recordRobot(i, frame);
   });
   reportIsolation();
-  recordTeam(frame);
+  return frame;
 }
 
 void Simulation::State::estimate() {

@@ -1,6 +1,7 @@
 // The record of a controller sample (docs/spec.md, section 6): each robot's, written by
-// the robot's own pass, then the team's figures from them (maxima, the formation error
-// over pairs, contacts, the chassis' distances) and the run's metrics.
+// the robot's own pass; the team's maxima and contacts; then what is worked out from the
+// record alone (the formation error over pairs, the chassis' distances, the run's
+// metrics), which a lock-step sample does while the physics steps.
 #include <formsim/engine/angle.hpp>
 #include "feedback_linearisation.hpp"
 #include "simulation_state.hpp"
@@ -11,9 +12,15 @@
 namespace formsim::engine {
 
 void Simulation::State::recordSample() {
+  const RecordFrame frame = recordRobots();
+  recordTeam();
+  recordTeamFromRecord(frame);
+}
+
+Simulation::State::RecordFrame Simulation::State::recordRobots() {
   const RecordFrame frame = beginRecord();
   parallel.forEach(robots.size(), [&](std::size_t i) { recordRobot(i, frame); });
-  recordTeam(frame);
+  return frame;
 }
 
 Simulation::State::RecordFrame Simulation::State::beginRecord() {
@@ -24,7 +31,7 @@ Simulation::State::RecordFrame Simulation::State::beginRecord() {
   return {rotation(reference.xi.z()), t >= def.settleTime};
 }
 
-void Simulation::State::recordTeam(const RecordFrame& frame) {
+void Simulation::State::recordTeam() {
   // The team's maxima in robot order, on one thread.
   TeamSample team;
   for (const RobotRecord& rec : record.robots) {
@@ -34,6 +41,11 @@ void Simulation::State::recordTeam(const RecordFrame& frame) {
     team.trackingError = std::max(team.trackingError, rec.trackingError);
     ++team.liveRobots;
   }
+  record.team = team;
+  contacts.fillSample(record);  // contacts of the period before t
+}
+
+void Simulation::State::recordTeamFromRecord(const RecordFrame& frame) {
   // Each pair's error on the robot threads (the reads are scattered over the team), then
   // their sum in pair order on this one, so the mean has the same bits for any count.
   pairErrors.resize(pairs.size());
@@ -49,9 +61,8 @@ void Simulation::State::recordTeam(const RecordFrame& frame) {
     pairSum += error;
     ++pairCount;
   }
+  TeamSample& team = record.team;
   team.formationError = pairCount > 0 ? pairSum / pairCount : 0.0;
-  record.team = team;
-  contacts.fillSample(record);  // contacts of the period before t
   proximity.measure(record, parallel);  // the chassis' distances at t
   if (team.liveRobots > 0) {
     for (Metric m : kAllMetrics) teamMetrics[static_cast<int>(m)].add(team.value(m), frame.settled);

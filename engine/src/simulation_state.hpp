@@ -146,18 +146,23 @@ struct Simulation::State {
   /// xi_i as robot i believes it at the record time: its last estimate, carried on at its
   /// rate over its own clock's time since (robot clocks only).
   FormationState estimateAtRecord(std::size_t i) const;
-  /// One lock-step sample's robot phases without the safety layer: sense, estimate,
-  /// control and record, robot by robot (simulation.cpp).
-  void sampleRobotByRobot();
-  // The sample's record (simulation_record.cpp): beginRecord, each robot's, the team's.
+  // The sample's record (simulation_record.cpp): each robot's, then the team's.
   struct RecordFrame {
     Eigen::Matrix2d referenceRotation;  // R(theta_d) at t
     bool settled = false;               // t is past the settle time: metrics count it
   };
-  void recordSample();
+  /// One lock-step sample's robot phases without the safety layer: sense, estimate,
+  /// control and record, robot by robot (simulation.cpp).
+  RecordFrame sampleRobotByRobot();
+  RecordFrame frame;  // this sample's, for the part of its record done while the physics steps
+  void recordSample();  // recordRobots, recordTeam, recordTeamFromRecord
+  RecordFrame recordRobots();
   RecordFrame beginRecord();
   void recordRobot(std::size_t i, const RecordFrame& frame);
-  void recordTeam(const RecordFrame& frame);
+  void recordTeam();  // maxima and contacts
+  /// The formation error, the chassis' distances and the metrics: from the record and the
+  /// chassis placed by recordRobot alone, so it may run while the physics steps.
+  void recordTeamFromRecord(const RecordFrame& frame);
   bool stopIfNotFinite();
   void broadcast();
   void actuate();

@@ -3,6 +3,7 @@
 // them: simulation.cpp (construction, the lock-step sample and its phases),
 // simulation_views.cpp (topology, effective graphs, snapshots) and robot_clock_step.cpp
 // (the same phases, each robot on its own clock: docs/spec.md, section 7),
+// simulation_record.cpp (the sample's record, each robot's and the team's),
 // simulation_actuation.cpp (motor commands, the drive trains of each physics step) and
 // simulation_collisions.cpp (contacts, the chassis' distances, the safety layer).
 

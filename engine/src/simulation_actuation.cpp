@@ -69,6 +69,7 @@ void Simulation::State::prefetchBatch(std::size_t batch) const {
     __builtin_prefetch(state);
     __builtin_prefetch(state + 64);
     __builtin_prefetch(state + 128);
+    if (motorsModelled) __builtin_prefetch(state + 192);  // the motor's queue follows
   }
 }
 

@@ -44,6 +44,7 @@ struct RobotRuntime {
   std::array<WheelState, 2> wheels;
   WheelDrive wheelDrive;
   std::array<double, 2> slip{0.0, 0.0};
+  MotorModel motor;  // read every physics step when motors are modelled (robot clocks)
   Odometry odometry;
   Eigen::Vector3d sensedPose{0.0, 0.0, 0.0};  // what the controller believes
   Eigen::Vector3d accumulatedDrift{0.0, 0.0, 0.0};
@@ -56,11 +57,10 @@ struct RobotRuntime {
   Random noise;
   std::array<MetricAccumulator, 3> metrics;  // estimation m, estimation rad, tracking
   // The execution model (section 7): the robot's clock, what it read at its last sample,
-  // how many samples it has taken (its messages' sequence number), and its motors.
+  // and how many samples it has taken (its messages' sequence number).
   RobotClock clock;
   double lastClock = 0.0;
   std::int64_t samplesTaken = 0;
-  MotorModel motor;
 };
 
 struct FormationPair {

@@ -29,10 +29,6 @@ double squaredDistanceOutside(const Vec2& p, const OrientedBox& box) {
 
 }  // namespace
 
-OrientedBox chassisBox(const Eigen::Vector3d& axlePose, double length, double width, double axleOffset) {
-  return chassisBox(axlePose.head<2>(), headingAxis(axlePose.z()), length, width, axleOffset);
-}
-
 OrientedBox chassisBox(const Vec2& axle, const Vec2& axis, double length, double width, double axleOffset) {
   return {axle - axleOffset * axis, axis, {0.5 * length, 0.5 * width}};
 }

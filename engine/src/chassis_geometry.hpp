@@ -15,11 +15,9 @@ struct OrientedBox {
   Vec2 half{0.5, 0.5};
 };
 
-/// The chassis of a robot whose axle centre is at pose (x, y, heading), with the
-/// chassis centre `axleOffset` behind the axle (RobotTypeDef's convention).
-OrientedBox chassisBox(const Eigen::Vector3d& axlePose, double length, double width, double axleOffset);
-/// The same, from the axle centre and the unit heading (headingAxis of the heading), for a
-/// caller that has the heading's cosine and sine already.
+/// The chassis of a robot whose axle centre is at `axle`, heading along `axis`
+/// (headingAxis of its heading), with the chassis centre `axleOffset` behind the axle
+/// (RobotTypeDef's convention).
 OrientedBox chassisBox(const Vec2& axle, const Vec2& axis, double length, double width, double axleOffset);
 
 /// The radius of the smallest circle about the box's centre that holds it.

@@ -13,10 +13,6 @@ Vec2 handPoint(const Vec2& axle, const Vec2& axis, double d) {
   return {axle.x() + d * axis.x(), axle.y() + d * axis.y()};
 }
 
-UnicycleCommand lineariseHandPoint(const Vec2& u, double heading, double d) {
-  return lineariseHandPoint(u, headingAxis(heading), d);
-}
-
 UnicycleCommand lineariseHandPoint(const Vec2& u, const Vec2& axis, double d) {
   const double c = axis.x(), s = axis.y();
   return {c * u.x() + s * u.y(), (-s * u.x() + c * u.y()) / d};

@@ -21,9 +21,8 @@ Vec2 handPoint(const Eigen::Vector3d& axlePose, double d);
 /// The same from the axle centre and headingAxis(phi).
 Vec2 handPoint(const Vec2& axle, const Vec2& axis, double d);
 
-/// v = cos(phi) u_x + sin(phi) u_y; omega = (-sin(phi) u_x + cos(phi) u_y) / d.
-UnicycleCommand lineariseHandPoint(const Vec2& u, double heading, double d);
-/// The same with headingAxis(phi) = (cos phi, sin phi).
+/// v = cos(phi) u_x + sin(phi) u_y; omega = (-sin(phi) u_x + cos(phi) u_y) / d, with
+/// `axis` = headingAxis(phi) = (cos phi, sin phi).
 UnicycleCommand lineariseHandPoint(const Vec2& u, const Vec2& axis, double d);
 
 /// v -/+ omega b / 2, both scaled down together when one exceeds `maxSpeed`, so the

@@ -47,7 +47,7 @@ OrientedBox randomBox(Random& random, double spread) {
 }  // namespace
 
 TEST(ChassisGeometry, ChassisBoxSitsBehindTheAxleByItsOffset) {
-  const OrientedBox box = chassisBox({1.0, 2.0, kPi / 2}, 0.4, 0.2, 0.1);
+  const OrientedBox box = chassisBox({1.0, 2.0}, headingAxis(kPi / 2), 0.4, 0.2, 0.1);
   EXPECT_NEAR(box.centre.x(), 1.0, 1e-12);
   EXPECT_NEAR(box.centre.y(), 1.9, 1e-12);
   EXPECT_NEAR(box.axis.y(), 1.0, 1e-12);

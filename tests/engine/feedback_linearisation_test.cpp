@@ -32,10 +32,10 @@ TEST(FeedbackLinearisation, HandPointIsDAheadOfTheAxle) {
 TEST(FeedbackLinearisation, HandComputedUnicycleCommands) {
   // u = (0.3, 0.4), d = 0.15. Heading 0: v = 0.3, omega = 0.4 / 0.15 = 2.6667.
   // Heading pi/2: v = 0.4, omega = -0.3 / 0.15 = -2.
-  const UnicycleCommand a = lineariseHandPoint(Vec2(0.3, 0.4), 0.0, 0.15);
+  const UnicycleCommand a = lineariseHandPoint(Vec2(0.3, 0.4), headingAxis(0.0), 0.15);
   EXPECT_NEAR(a.v, 0.3, 1e-15);
   EXPECT_NEAR(a.omega, 0.4 / 0.15, 1e-14);
-  const UnicycleCommand b = lineariseHandPoint(Vec2(0.3, 0.4), std::acos(-1.0) / 2, 0.15);
+  const UnicycleCommand b = lineariseHandPoint(Vec2(0.3, 0.4), headingAxis(std::acos(-1.0) / 2), 0.15);
   EXPECT_NEAR(b.v, 0.4, 1e-15);
   EXPECT_NEAR(b.omega, -2.0, 1e-14);
 }
@@ -47,7 +47,7 @@ TEST(FeedbackLinearisation, IdealUnicycleMovesHandPointAtU) {
   const Vec2 u(0.2, -0.35);
   for (double phi : {0.0, 0.5, 1.7, -2.5, 3.1, -3.14159}) {
     const Eigen::Vector3d pose(0.3, -1.2, phi);
-    const UnicycleCommand c = lineariseHandPoint(u, phi, d);
+    const UnicycleCommand c = lineariseHandPoint(u, headingAxis(phi), d);
     const Vec2 velocity =
         (handPoint(unicycle(pose, c, dt), d) - handPoint(unicycle(pose, c, -dt), d)) / (2 * dt);
     EXPECT_NEAR(velocity.x(), u.x(), 1e-6) << phi;

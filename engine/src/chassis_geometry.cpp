@@ -57,10 +57,7 @@ double boxDistance(const OrientedBox& a, const OrientedBox& b) {
 
 double separationAlongCentres(const OrientedBox& a, const OrientedBox& b) {
   const Vec2 gap = b.centre - a.centre;
-  return separationAlong(a, b, gap, gap.norm());
-}
-
-double separationAlong(const OrientedBox& a, const OrientedBox& b, const Vec2& gap, double distance) {
+  const double distance = gap.norm();
   if (distance == 0.0) return -std::numeric_limits<double>::infinity();
   const Vec2 direction = gap / distance;
   return distance - radiusAlong(a, direction) - radiusAlong(b, direction);

@@ -33,8 +33,6 @@ double boxDistance(const OrientedBox& a, const OrientedBox& b);
 /// the shadows overlap): a lower bound on boxDistance, and for boxes side by side a much
 /// closer one than the distance of their circumcircles.
 double separationAlongCentres(const OrientedBox& a, const OrientedBox& b);
-/// The same, given the gap between the centres (b's less a's) and its length.
-double separationAlong(const OrientedBox& a, const OrientedBox& b, const Vec2& gap, double distance);
 
 /// Signed distance from a point to a shape (negative inside), and the unit outward
 /// direction in which it grows fastest there.

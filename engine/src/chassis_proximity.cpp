@@ -49,23 +49,19 @@ double ChassisProximity::nearestTo(std::size_t i) const {
         const Vec2 gap = centres_[j] - centres_[i];
         const double farEnough = best + reach + reach_[j] + kBoundMargin;  // inf until a first
         if (gap.squaredNorm() >= farEnough * farEnough) return;
-        const double bound = separationAlong(boxes_[i], boxes_[j], gap, gap.norm()) - kBoundMargin;
+        const double bound = separationAlongCentres(boxes_[i], boxes_[j]) - kBoundMargin;
         if (count < kWaiting) {
           waiting[static_cast<std::size_t>(count++)] = {bound, other};
         } else {
           measure(bound, other);  // a crowded ring: the rest in the order found
         }
       },
-      [&](double bound) {
-        if (count > 0) {
-          const auto first = std::min_element(waiting.begin(), waiting.begin() + count);
-          measure(first->first, first->second);
-          for (int k = 0; k < count; ++k) {
-            if (waiting[static_cast<std::size_t>(k)] != *first) measure(waiting[k].first, waiting[k].second);
-          }
-          count = 0;
-        }
-        return bound - reach - maxReach_ >= best;
+      [&](double ringBound) {
+        // The closest bound first, then the rest in the order found.
+        std::iter_swap(waiting.begin(), std::min_element(waiting.begin(), waiting.begin() + count));
+        for (int k = 0; k < count; ++k) measure(waiting[k].first, waiting[k].second);
+        count = 0;
+        return ringBound - reach - maxReach_ >= best;
       });
   return best;
 }

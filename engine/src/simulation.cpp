@@ -113,6 +113,7 @@ bool Simulation::advance(SampleHook* hook) {
   s.refreshTopology();                  // effective graphs, spanning-tree verdict
   s.takePresence();                     // who is in the world for this sample's physics steps
   if (s.onRobotClocks) return s.advanceOnRobotClocks();  // the same phases on each robot's clock
+  State::RecordFrame frame;
   s.communicate();                      // deliver (xi_j[k], xidot_j[k-1], e_j[k-1])
   if (s.safety) {
     s.sense();                          // odometry and the true pose at kT
@@ -121,18 +122,18 @@ bool Simulation::advance(SampleHook* hook) {
     s.senseForSafety();                 // the bodies each robot's safety layer senses
     s.control();                        // u_i, e_i, wheel set points, eq. 4; the safety layer
     if (s.motorsModelled) s.issueMotorCommands();  // to the motors, through their latency
-    s.frame = s.recordRobots();         // each robot's record at kT
+    frame = s.recordRobots();           // each robot's record at kT
   } else {
-    s.frame = s.sampleRobotByRobot();   // the same phases, each robot through all in turn
+    frame = s.sampleRobotByRobot();     // the same phases, each robot through all in turn
   }
   s.recordTeam();                       // the team's maxima; contacts of the period before kT
   if (s.stopIfNotFinite()) {            // an overflowed state never reaches the physics
-    s.recordTeamFromRecord(s.frame);
+    s.recordTeamFromRecord(frame);
     return false;
   }
   // The formation error and the chassis' distances need only this record: another
   // thread works them out while this one steps the physics (with one thread, first).
-  s.parallel.alongside([&s] { s.recordTeamFromRecord(s.frame); },
+  s.parallel.alongside([&s, &frame] { s.recordTeamFromRecord(frame); },
                        [&s] {
                          s.broadcast();  // xi_i[k+1] = xi_i[k] + T xidot_i[k]; send
                          for (int i = 0; i < s.def.stepsPerSample; ++i) {

@@ -155,7 +155,6 @@ struct Simulation::State {
   /// One lock-step sample's robot phases without the safety layer: sense, estimate,
   /// control and record, robot by robot (simulation.cpp).
   RecordFrame sampleRobotByRobot();
-  RecordFrame frame;  // this sample's, for the part of its record done while the physics steps
   void recordSample();  // recordRobots, recordTeam, recordTeamFromRecord
   RecordFrame recordRobots();
   RecordFrame beginRecord();

@@ -19,6 +19,8 @@ class RobotParallel {
   RobotParallel& operator=(const RobotParallel&) = delete;
 
   int threads() const { return threads_; }
+  /// Whether the loops really run on more than one thread (not on a one-core machine).
+  bool concurrent() const { return arena_ != nullptr; }
 
   /// Calls body(i) once for every i in [0, count), returns when all have run.
   template <typename Body>

@@ -17,6 +17,10 @@ Eigen::Vector3d axlePoseOf(const b2Body* body, double axleOffset) {
   return {x.p.x + axleOffset * x.q.c, x.p.y + axleOffset * x.q.s, body->GetAngle()};
 }
 
+Eigen::Vector3d axlePoseOf(const ChassisState& chassis, double axleOffset) {
+  return {chassis.x + axleOffset * chassis.cosAngle, chassis.y + axleOffset * chassis.sinAngle, chassis.angle};
+}
+
 namespace {
 
 // Each wheel's diameter calibration error (section 7.3), drawn from the robot's own stream;
@@ -72,6 +76,8 @@ Simulation::Simulation(SimulationDef def) : state_(std::make_unique<State>(std::
   }
   for (int i = 0; i < n; ++i) s.robots[i].drive = &s.driveParams[driveOf[i]];  // now that it stays put
   s.inWorld.assign(static_cast<std::size_t>(n), 0);
+  s.chassis.resize(static_cast<std::size_t>(n));
+  s.impulses.resize(static_cast<std::size_t>(n));
   s.physics.world().SetContactListener(&s.contacts);
   if (s.def.safety.enabled) s.safety.emplace(s.def.safety, s.def.world, s.def.robots);
   s.record.safetyLayer = s.def.safety.enabled;
@@ -112,6 +118,7 @@ bool Simulation::advance(SampleHook* hook) {
   if (hook) hook->beforeSample(*this);  // faults
   s.refreshTopology();                  // effective graphs, spanning-tree verdict
   s.takePresence();                     // who is in the world for this sample's physics steps
+  s.readChassis();                      // the bodies at kT, for the robots' phases
   if (s.onRobotClocks) return s.advanceOnRobotClocks();  // the same phases on each robot's clock
   State::RecordFrame frame;
   s.communicate();                      // deliver (xi_j[k], xidot_j[k-1], e_j[k-1])
@@ -166,7 +173,7 @@ void Simulation::State::senseRobot(std::size_t i, double sinceStep) {
     r.odometry.update({r.wheels[0].angle, r.wheels[1].angle});
   }
   if (def.pose == PoseSource::kTruth) {
-    r.sensedPose = axlePoseOf(r.body, def.robots[i].type.axleOffset);
+    r.sensedPose = axlePoseOf(chassis[i], def.robots[i].type.axleOffset);
     return;
   }
   // Sensor faults act here, between the encoders and the controller.

@@ -24,46 +24,65 @@ void Simulation::State::takePresence() {
 void Simulation::State::actuate() {
   // Each robot pushes only its own body, so the robots' drive trains run in parallel, a
   // batch of neighbouring robots at a time; Box2D's step that follows stays on this thread.
-  const double h = def.physicsStep;
-  const std::size_t n = robots.size(), lanes = kDriveTrainLanes;
-  parallel.forEach((n + lanes - 1) / lanes, [this, h, n, lanes](std::size_t batch) {
-    DriveTrainLane lane[kDriveTrainLanes];
-    WheelDrive shaped[kDriveTrainLanes];
-    std::size_t robot[kDriveTrainLanes];
-    int count = 0;
-    prefetchBatch(batch);
-    for (std::size_t i = batch * lanes; i < std::min(n, (batch + 1) * lanes); ++i) {
-      RobotRuntime& r = robots[i];
-      if (!inWorld[i]) continue;
-      const b2Vec2 v = r.body->GetLinearVelocity();
-      const b2Rot& q = r.body->GetTransform().q;
-      // Modelled motors (section 7.4) take the commanded set point late and at a bounded rate.
-      if (motorsModelled) {
-        shaped[count] = r.wheelDrive;
-        shaped[count].setPoint = r.motor.setPointAt(static_cast<double>(step) * h, h);
-      }
-      lane[count] = {r.drive, q.c, q.s, {{v.x, v.y}, r.body->GetAngularVelocity()}, &r.wheels,
-                     motorsModelled ? &shaped[count] : &r.wheelDrive};
-      robot[count++] = i;
-    }
-    DriveResult result[kDriveTrainLanes];
-    solveDriveTrains(lane, count, h, result);
-    for (int l = 0; l < count; ++l) applyDrive(robots[robot[l]], result[l]);
-  });
+  // On several threads the drive trains read the bodies' copy and leave their impulses for
+  // this thread to apply: the bodies' memory stays with the core that steps them.
+  const bool viaCopies = parallel.concurrent();
+  if (viaCopies && chassisStep != step) readChassis();
+  const std::size_t batches = (robots.size() + kDriveTrainLanes - 1) / kDriveTrainLanes;
+  parallel.forEach(batches, [this, viaCopies](std::size_t batch) { actuateBatch(batch, viaCopies); });
+  if (viaCopies) applyImpulses();
 }
 
-void Simulation::State::prefetchBatch(std::size_t batch) const {
-  // A team too large for the cache waits on memory for each robot's Box2D body: ask for
-  // the bodies (pose and velocity, their first two lines) of a batch a little ahead while
-  // this one is solved, and further ahead for the runtime state that holds their pointers.
+void Simulation::State::actuateBatch(std::size_t batch, bool viaCopies) {
+  const double h = def.physicsStep;
+  const std::size_t begin = batch * kDriveTrainLanes, end = std::min(robots.size(), begin + kDriveTrainLanes);
+  DriveTrainLane lane[kDriveTrainLanes];
+  WheelDrive shaped[kDriveTrainLanes];
+  std::size_t robot[kDriveTrainLanes];
+  int count = 0;
+  prefetchBatch(batch, viaCopies);
+  for (std::size_t i = begin; i < end; ++i) {
+    RobotRuntime& r = robots[i];
+    if (!inWorld[i]) continue;
+    const ChassisState c = viaCopies ? chassis[i] : chassisOf(*r.body);
+    // Modelled motors (section 7.4) take the commanded set point late and at a bounded rate.
+    if (motorsModelled) {
+      shaped[count] = r.wheelDrive;
+      shaped[count].setPoint = r.motor.setPointAt(static_cast<double>(step) * h, h);
+    }
+    lane[count] = {r.drive, c.cosAngle, c.sinAngle, {{c.vx, c.vy}, c.angularVelocity}, &r.wheels,
+                   motorsModelled ? &shaped[count] : &r.wheelDrive};
+    robot[count++] = i;
+  }
+  DriveResult result[kDriveTrainLanes];
+  solveDriveTrains(lane, count, h, result);
+  if (viaCopies) {
+    for (std::size_t i = begin; i < end; ++i) impulses[i].any = false;
+  }
+  for (int l = 0; l < count; ++l) {
+    const DriveResult& d = result[l];
+    RobotRuntime& r = robots[robot[l]];
+    r.slip = d.slip;
+    const ChassisImpulse impulse{static_cast<float>(d.linearImpulse.x()), static_cast<float>(d.linearImpulse.y()),
+                                 static_cast<float>(d.angularImpulse),
+                                 d.linearImpulse.squaredNorm() > 0.0 || d.angularImpulse != 0.0};
+    if (viaCopies) {
+      impulses[robot[l]] = impulse;
+    } else {
+      apply(*r.body, impulse);
+    }
+  }
+}
+
+void Simulation::State::prefetchBatch(std::size_t batch, bool viaCopies) const {
+  // A team too large for the cache waits on memory for each robot's Box2D body and runtime
+  // state: ask for the bodies (pose and velocity, their first two lines) of a batch a
+  // little ahead while this one is solved, and further ahead for the runtime state that
+  // holds their pointers. The bodies' copy is read in order, which the processor foresees.
   constexpr std::size_t kBodiesAhead = 2, kStateAhead = 4;
   const std::size_t n = robots.size(), lanes = kDriveTrainLanes;
   const std::size_t bodies = (batch + kBodiesAhead) * lanes, states = (batch + kStateAhead) * lanes;
-  for (std::size_t i = bodies; i < std::min(n, bodies + lanes); ++i) {
-    const char* body = reinterpret_cast<const char*>(robots[i].body);
-    __builtin_prefetch(body);
-    __builtin_prefetch(body + 64);
-  }
+  for (std::size_t i = bodies; !viaCopies && i < std::min(n, bodies + lanes); ++i) prefetchBody(i);
   for (std::size_t i = states; i < std::min(n, states + lanes); ++i) {
     const char* state = reinterpret_cast<const char*>(&robots[i]);
     __builtin_prefetch(state);
@@ -73,13 +92,41 @@ void Simulation::State::prefetchBatch(std::size_t batch) const {
   }
 }
 
-void Simulation::State::applyDrive(RobotRuntime& r, const DriveResult& result) {
-  r.slip = result.slip;
-  if (result.linearImpulse.squaredNorm() > 0.0 || result.angularImpulse != 0.0) {
-    r.body->ApplyLinearImpulseToCenter(
-        b2Vec2(static_cast<float>(result.linearImpulse.x()), static_cast<float>(result.linearImpulse.y())), true);
-    r.body->ApplyAngularImpulse(static_cast<float>(result.angularImpulse), true);
+void Simulation::State::prefetchBody(std::size_t i) const {
+  const char* body = reinterpret_cast<const char*>(robots[i].body);
+  __builtin_prefetch(body);
+  __builtin_prefetch(body + 64);
+}
+
+void Simulation::State::apply(b2Body& body, const ChassisImpulse& impulse) {
+  if (!impulse.any) return;
+  body.ApplyLinearImpulseToCenter(b2Vec2(impulse.x, impulse.y), true);
+  body.ApplyAngularImpulse(impulse.angular, true);
+}
+
+void Simulation::State::applyImpulses() {
+  constexpr std::size_t kAhead = 8;  // bodies asked for ahead of their turn
+  const std::size_t n = robots.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) prefetchBody(i + kAhead);
+    if (inWorld[i]) apply(*robots[i].body, impulses[i]);
   }
+}
+
+ChassisState chassisOf(const b2Body& body) {
+  const b2Transform& x = body.GetTransform();
+  const b2Vec2& v = body.GetLinearVelocity();
+  return {x.p.x, x.p.y, x.q.c, x.q.s, body.GetAngle(), v.x, v.y, body.GetAngularVelocity()};
+}
+
+void Simulation::State::readChassis() {
+  constexpr std::size_t kAhead = 8;
+  const std::size_t n = robots.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) prefetchBody(i + kAhead);
+    chassis[i] = chassisOf(*robots[i].body);
+  }
+  chassisStep = step;
 }
 
 }  // namespace formsim::engine

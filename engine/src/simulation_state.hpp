@@ -63,6 +63,25 @@ struct RobotRuntime {
   std::int64_t samplesTaken = 0;
 };
 
+// A robot's chassis as a physics step left it, copied out of Box2D (in its own floats, so
+// every value read from it has the bits the body holds) by the thread that steps the
+// physics. The robot phases on other threads read this copy and never the body: a body's
+// memory then stays with the one core that steps it, instead of crossing between cores.
+struct ChassisState {
+  float x = 0.0f, y = 0.0f;          // the body's origin, m
+  float cosAngle = 1.0f, sinAngle = 0.0f;
+  float angle = 0.0f;                // rad, unwrapped as Box2D keeps it
+  float vx = 0.0f, vy = 0.0f;        // m/s
+  float angularVelocity = 0.0f;      // rad/s
+};
+
+// A drive train's impulses on its chassis, as Box2D takes them, for the stepping thread
+// to apply.
+struct ChassisImpulse {
+  float x = 0.0f, y = 0.0f, angular = 0.0f;
+  bool any = false;
+};
+
 struct FormationPair {
   int a = 0;
   int b = 0;
@@ -70,6 +89,8 @@ struct FormationPair {
 };
 
 Eigen::Vector3d axlePoseOf(const b2Body* body, double axleOffset);
+Eigen::Vector3d axlePoseOf(const ChassisState& chassis, double axleOffset);
+ChassisState chassisOf(const b2Body& body);
 std::vector<int> robotIdsOf(const std::vector<RobotDef>& robots);
 
 struct Simulation::State {
@@ -81,6 +102,9 @@ struct Simulation::State {
   std::vector<RobotRuntime> robots;
   std::vector<DriveTrainParams> driveParams;  // robots of one type share theirs
   std::vector<char> inWorld;  // each robot's seams' `present`, taken once per sample for its physics steps
+  std::vector<ChassisState> chassis;     // each robot's body as of physics step chassisStep
+  std::int64_t chassisStep = -1;
+  std::vector<ChassisImpulse> impulses;  // scratch: each drive train's impulses of this step
   std::vector<FormationPair> pairs;
   std::vector<double> pairErrors;  // scratch: |distance - desired| per pair, negative: not counted
   std::optional<ReferenceSample> referenceOverride;
@@ -142,7 +166,8 @@ struct Simulation::State {
   void controlRobot(std::size_t i);
   void issueMotorCommands();
   void takePresence();
-  void prefetchBatch(std::size_t batch) const;  // of actuate's batches
+  void prefetchBatch(std::size_t batch, bool viaCopies) const;  // of actuate's batches
+  void prefetchBody(std::size_t i) const;
   void reportIsolation();
   /// xi_i as robot i believes it at the record time: its last estimate, carried on at its
   /// rate over its own clock's time since (robot clocks only).
@@ -166,10 +191,16 @@ struct Simulation::State {
   bool stopIfNotFinite();
   void broadcast();
   void actuate();
-  /// A drive train's impulses on its chassis.
-  static void applyDrive(RobotRuntime& r, const DriveResult& result);
+  /// One batch of robots' drive trains; their bodies read and pushed directly, or through
+  /// `chassis` and `impulses`.
+  void actuateBatch(std::size_t batch, bool viaCopies);
+  static void apply(b2Body& body, const ChassisImpulse& impulse);
+  /// Hands each drive train's impulses of this step to its body.
+  void applyImpulses();
   /// One Box2D step, then the contact events of that step.
   void stepPhysics();
+  /// Copies every body's pose and velocity into `chassis`.
+  void readChassis();
   /// Every robot's true hand point and velocity, as the safety layer senses them now.
   void senseForSafety();
   /// Robot i's command u_i after the safety layer.

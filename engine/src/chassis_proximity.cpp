@@ -83,18 +83,22 @@ void ChassisProximity::measure(SampleRecord& record, RobotParallel& parallel) {
     grid_.build(centres_, absent_, std::max(4.0 * maxReach_, 0.5), 1.0);
     team = std::numeric_limits<double>::infinity();
   }
+  nearest_.resize(n);
   parallel.forEach(n, [&](std::size_t i) {
     const bool measured = !absent_[i] && present >= 2;
-    record.robots[i].nearestChassis = measured ? nearestTo(i) : std::numeric_limits<double>::quiet_NaN();
+    nearest_[i] = measured ? nearestTo(i) : std::numeric_limits<double>::quiet_NaN();
   });
   for (std::size_t i = 0; i < n; ++i) {
-    const RobotRecord& rec = record.robots[i];
     if (absent_[i] || present < 2) continue;
-    team = std::min(team, rec.nearestChassis);
-    if (!(robotMin_[i] <= rec.nearestChassis)) robotMin_[i] = rec.nearestChassis;  // NaN: the first
+    team = std::min(team, nearest_[i]);
+    if (!(robotMin_[i] <= nearest_[i])) robotMin_[i] = nearest_[i];  // NaN: the first
   }
   record.team.minChassisDistance = team;
   if (present >= 2 && !(teamMin_ <= team)) teamMin_ = team;
+}
+
+void ChassisProximity::publish(SampleRecord& record, RobotParallel& parallel) const {
+  parallel.forEach(nearest_.size(), [&](std::size_t i) { record.robots[i].nearestChassis = nearest_[i]; });
 }
 
 }  // namespace formsim::engine

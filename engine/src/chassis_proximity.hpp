@@ -24,10 +24,15 @@ class ChassisProximity {
   /// measure(); robots may be placed from different threads at once.
   void place(std::size_t i, const RobotRecord& rec, const Vec2& axis);
 
-  /// Writes each placed robot's nearestChassis and the team's minChassisDistance into
-  /// `record`, and keeps the run's minima. Robots' searches run on `parallel`'s threads
-  /// (each only reads the grid); the minima are taken in order.
+  /// Finds each placed robot's distance to the nearest other chassis, writes the team's
+  /// minChassisDistance into `record` and keeps the run's minima. Robots' searches run on
+  /// `parallel`'s threads (each only reads the grid); the minima are taken in order.
   void measure(SampleRecord& record, RobotParallel& parallel);
+
+  /// Writes each robot's distance of the last measure() into its record's
+  /// nearestChassis, each robot on the thread its own loops run on (robot_parallel.hpp):
+  /// measure() may run on another thread, which then writes none of the robots' records.
+  void publish(SampleRecord& record, RobotParallel& parallel) const;
 
   /// m, the run's minimum; NaN before two chassis were ever in the world.
   double teamMinimum() const { return teamMin_; }
@@ -37,6 +42,7 @@ class ChassisProximity {
   double nearestTo(std::size_t i) const;
 
   std::vector<double> length_, width_, axleOffset_, reach_;  // per robot; reach = circumradius
+  std::vector<double> nearest_;  // per robot: the last measure's distance, NaN when not measured
   double maxReach_ = 0.0;
   NeighbourGrid grid_;
   std::vector<OrientedBox> boxes_;

@@ -21,6 +21,7 @@ const char* contactWithName(ContactWith with) {
 ContactLog::ContactLog(std::vector<int> robotIds, const WorldDef& world)
     : ids_(std::move(robotIds)),
       now_(ids_.size()),
+      recorded_(ids_.size(), {0, 0.0}),
       robots_(ids_.size()),
       lastStart_(ids_.size(), -1.0),
       obstacleLastStart_(world.obstacles.size(), -1.0),
@@ -141,9 +142,13 @@ void ContactLog::fillSample(SampleRecord& record) {
   teamStarted_ = 0;
   teamTime_ = 0.0;
   for (std::size_t i = 0; i < now_.size(); ++i) {
-    RobotRecord& rec = record.robots[i];
-    rec.contactsStarted = now_[i].started;
-    rec.contactTime = now_[i].time;
+    const std::pair<int, double> period{now_[i].started, now_[i].time};
+    if (period != recorded_[i]) {
+      RobotRecord& rec = record.robots[i];
+      rec.contactsStarted = period.first;
+      rec.contactTime = period.second;
+      recorded_[i] = period;
+    }
     now_[i].started = 0;
     now_[i].time = 0.0;
   }

@@ -65,6 +65,9 @@ class ContactLog : public b2ContactListener {
   std::vector<std::pair<const b2Contact*, std::size_t>> begunSorted_;  // (contact, index in begun_)
   bool begunSortedStale_ = false;
   std::vector<PerRobot> now_;
+  // What each robot's record holds now: fillSample writes a record only where that
+  // changes, since the record is the robot's own thread's to write (robot_parallel.hpp).
+  std::vector<std::pair<int, double>> recorded_;
   std::vector<ContactSummary> robots_;
   ContactSummary team_;
   int touching_ = 0;          // counted contacts touching now

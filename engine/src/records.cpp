@@ -17,7 +17,8 @@ bool allFinite(std::initializer_list<double> values) {
   return true;
 }
 
-// The first quantity of one robot's record that is not finite, or null.
+}  // namespace
+
 const char* nonFiniteQuantity(const RobotRecord& r) {
   if (!allFinite({r.pose.x(), r.pose.y(), r.pose.z()})) return "pose";
   if (!allFinite({r.odometryPose.x(), r.odometryPose.y(), r.odometryPose.z()})) return "odometry pose";
@@ -29,8 +30,6 @@ const char* nonFiniteQuantity(const RobotRecord& r) {
   if (!allFinite({r.wheelSpeed[0], r.wheelSpeed[1], r.wheelSlip[0], r.wheelSlip[1]})) return "wheel speed";
   return nullptr;
 }
-
-}  // namespace
 
 std::string SimulationFailure::message() const {
   std::ostringstream text;

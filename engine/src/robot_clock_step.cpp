@@ -106,7 +106,7 @@ void Simulation::State::runRobotSample(std::size_t i, double stepStart) {
   // The estimator integrates its last rate over the measured elapsed time, then takes the
   // new rate of eq. 3 with xi_d at its own clock's time.
   if (seam.computes) r.xi = integrateEstimate(r.xi, r.xidot, elapsed);
-  chassis[i] = chassisOf(*r.body);  // as the step now under way began
+  chassis[i] = chassisOf(*bodies[i]);  // as the step now under way began
   senseRobot(i, timing.start - stepStart);
   // Only a leader reads xi_d, at its own clock's time.
   estimateRobot(i, r.role == Role::kLeader ? referenceAt(timing.clock) : reference);

@@ -51,12 +51,13 @@ Simulation::Simulation(SimulationDef def) : state_(std::make_unique<State>(std::
   s.seams.estimationLinks.assign(s.def.estimationGraph.edgeCount(), LinkSeam{});
   s.seams.controlLinks.assign(s.def.controlGraph.edgeCount(), LinkSeam{});
   s.robots.resize(static_cast<std::size_t>(n));
+  s.bodies.reserve(static_cast<std::size_t>(n));
   std::vector<RobotMessage> initial(static_cast<std::size_t>(n));
   std::vector<std::size_t> driveOf(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const RobotDef& def = s.def.robots[i];
     RobotRuntime& r = s.robots[i];
-    r.body = s.physics.addRobot(def.type, def.startPose, i);
+    s.bodies.push_back(s.physics.addRobot(def.type, def.startPose, i));
     const DriveTrainParams drive =
         makeDriveTrainParams(def.type, s.def.world.floorFriction, s.def.world.gravity, s.def.physicsStep);
     // A run of robots of one type (the usual team) shares one copy: it stays in the cache.
@@ -103,6 +104,7 @@ Simulation::Simulation(SimulationDef def) : state_(std::make_unique<State>(std::
     }
   }
   s.record.robots.resize(static_cast<std::size_t>(n));
+  s.recordRows.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) s.record.robots[i].id = s.def.robots[i].id;
   s.motorsModelled = !s.def.execution.motors.ideal();
   if (s.def.execution.onRobotClocks()) s.startRobotClocks();
@@ -136,6 +138,7 @@ bool Simulation::advance(SampleHook* hook) {
   s.recordTeam();                       // the team's maxima; contacts of the period before kT
   if (s.stopIfNotFinite()) {            // an overflowed state never reaches the physics
     s.recordTeamFromRecord(frame);
+    s.proximity.publish(s.record, s.parallel);
     return false;
   }
   // The formation error and the chassis' distances need only this record: another
@@ -148,6 +151,7 @@ bool Simulation::advance(SampleHook* hook) {
                            s.stepPhysics();  // Box2D: contacts, integration; contact events
                          }
                        });
+  s.proximity.publish(s.record, s.parallel);  // each robot's nearest chassis, on its own thread
   ++s.sample;
   return true;
 }
@@ -301,8 +305,10 @@ void Simulation::State::controlRobot(std::size_t i) {
 }
 
 bool Simulation::State::stopIfNotFinite() {
+  // Each robot's pass checked its own record (present robots only); the first that failed
+  // is found again with the reference's check, so the failure is the one a full scan finds.
   checkedRobots.resize(robots.size());
-  for (std::size_t i = 0; i < robots.size(); ++i) checkedRobots[i] = seams.robots[i].present;
+  for (std::size_t i = 0; i < robots.size(); ++i) checkedRobots[i] = !recordRows[i].finite;
   failure = firstNonFinite(record, checkedRobots);
   if (!failure) return false;
   SimEvent event;

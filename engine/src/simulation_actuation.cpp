@@ -44,7 +44,7 @@ void Simulation::State::actuateBatch(std::size_t batch, bool viaCopies) {
   for (std::size_t i = begin; i < end; ++i) {
     RobotRuntime& r = robots[i];
     if (!inWorld[i]) continue;
-    const ChassisState c = viaCopies ? chassis[i] : chassisOf(*r.body);
+    const ChassisState c = viaCopies ? chassis[i] : chassisOf(*bodies[i]);
     // Modelled motors (section 7.4) take the commanded set point late and at a bounded rate.
     if (motorsModelled) {
       shaped[count] = r.wheelDrive;
@@ -69,7 +69,7 @@ void Simulation::State::actuateBatch(std::size_t batch, bool viaCopies) {
     if (viaCopies) {
       impulses[robot[l]] = impulse;
     } else {
-      apply(*r.body, impulse);
+      apply(*bodies[robot[l]], impulse);
     }
   }
 }
@@ -93,7 +93,7 @@ void Simulation::State::prefetchBatch(std::size_t batch, bool viaCopies) const {
 }
 
 void Simulation::State::prefetchBody(std::size_t i) const {
-  const char* body = reinterpret_cast<const char*>(robots[i].body);
+  const char* body = reinterpret_cast<const char*>(bodies[i]);
   __builtin_prefetch(body);
   __builtin_prefetch(body + 64);
 }
@@ -109,7 +109,7 @@ void Simulation::State::applyImpulses() {
   const std::size_t n = robots.size();
   for (std::size_t i = 0; i < n; ++i) {
     if (i + kAhead < n) prefetchBody(i + kAhead);
-    if (inWorld[i]) apply(*robots[i].body, impulses[i]);
+    if (inWorld[i]) apply(*bodies[i], impulses[i]);
   }
 }
 
@@ -124,7 +124,7 @@ void Simulation::State::readChassis() {
   const std::size_t n = robots.size();
   for (std::size_t i = 0; i < n; ++i) {
     if (i + kAhead < n) prefetchBody(i + kAhead);
-    chassis[i] = chassisOf(*robots[i].body);
+    chassis[i] = chassisOf(*bodies[i]);
   }
   chassisStep = step;
 }

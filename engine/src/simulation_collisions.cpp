@@ -27,8 +27,8 @@ void Simulation::State::senseForSafety() {
   sensed.resize(robots.size());
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const RobotTypeDef& type = def.robots[i].type;
-    const Vec2 hand = handPoint(axlePoseOf(robots[i].body, type.axleOffset), type.handOffset);
-    const b2Vec2 v = robots[i].body->GetLinearVelocityFromWorldPoint(
+    const Vec2 hand = handPoint(axlePoseOf(bodies[i], type.axleOffset), type.handOffset);
+    const b2Vec2 v = bodies[i]->GetLinearVelocityFromWorldPoint(
         b2Vec2(static_cast<float>(hand.x()), static_cast<float>(hand.y())));
     sensed[i] = {hand, {v.x, v.y}, seams.robots[i].present, inTeam(static_cast<int>(i))};
   }

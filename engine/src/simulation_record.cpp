@@ -15,6 +15,7 @@ void Simulation::State::recordSample() {
   const RecordFrame frame = recordRobots();
   recordTeam();
   recordTeamFromRecord(frame);
+  proximity.publish(record, parallel);
 }
 
 Simulation::State::RecordFrame Simulation::State::recordRobots() {
@@ -34,11 +35,11 @@ Simulation::State::RecordFrame Simulation::State::beginRecord() {
 void Simulation::State::recordTeam() {
   // The team's maxima in robot order, on one thread.
   TeamSample team;
-  for (const RobotRecord& rec : record.robots) {
-    if (!rec.alive) continue;
-    team.estimationError = std::max(team.estimationError, rec.estimationError);
-    team.estimationErrorRad = std::max(team.estimationErrorRad, std::abs(rec.estimationErrorRad));
-    team.trackingError = std::max(team.trackingError, rec.trackingError);
+  for (const RecordRow& row : recordRows) {
+    if (!row.alive) continue;
+    team.estimationError = std::max(team.estimationError, row.estimationError);
+    team.estimationErrorRad = std::max(team.estimationErrorRad, std::abs(row.estimationErrorRad));
+    team.trackingError = std::max(team.trackingError, row.trackingError);
     ++team.liveRobots;
   }
   record.team = team;
@@ -51,7 +52,7 @@ void Simulation::State::recordTeamFromRecord(const RecordFrame& frame) {
   pairErrors.resize(pairs.size());
   parallel.forEach(pairs.size(), [this](std::size_t k) {
     const FormationPair& p = pairs[k];
-    const RobotRecord &a = record.robots[p.a], &b = record.robots[p.b];
+    const RecordRow &a = recordRows[p.a], &b = recordRows[p.b];
     pairErrors[k] = a.alive && b.alive ? std::abs((a.handPoint - b.handPoint).norm() - p.desiredDistance) : -1.0;
   });
   double pairSum = 0.0;
@@ -94,6 +95,8 @@ void Simulation::State::recordRobot(std::size_t i, const RecordFrame& frame) {
     rec.wheelSpeed[w] = r.wheels[w].spin * r.drive->wheelRadius;
     rec.wheelSlip[w] = r.slip[w];
   }
+  recordRows[i] = {rec.handPoint,     rec.estimationError, rec.estimationErrorRad, rec.trackingError,
+                   rec.alive, !rec.present || nonFiniteQuantity(rec) == nullptr};
   if (!rec.alive) return;
   r.metrics[0].add(rec.estimationError, frame.settled);
   r.metrics[1].add(rec.estimationErrorRad, frame.settled);

@@ -38,8 +38,8 @@ namespace formsim::engine {
 struct RobotRuntime {
   // First what every physics step reads and writes (simulation_actuation.cpp), side by
   // side: in a team too large for the cache, each robot's step then misses on two lines
-  // of it, not five.
-  b2Body* body = nullptr;
+  // of it, not five. (The body's pointer is in State::bodies: the stepping thread reads
+  // those every step, and a line it reads must not be one another thread writes.)
   const DriveTrainParams* drive = nullptr;  // one of State::driveParams
   std::array<WheelState, 2> wheels;
   WheelDrive wheelDrive;
@@ -82,6 +82,17 @@ struct ChassisImpulse {
   bool any = false;
 };
 
+// What the team's part of the record reads of each robot's, side by side, written by the
+// robot's own pass: the team's maxima, the finiteness check and the pairs' formation
+// error then read this short row instead of the robot's whole record, which stays with
+// the thread that wrote it.
+struct RecordRow {
+  Vec2 handPoint{0.0, 0.0};
+  double estimationError = 0.0, estimationErrorRad = 0.0, trackingError = 0.0;
+  bool alive = false;
+  bool finite = true;  // every recorded value of a robot in the world is finite
+};
+
 struct FormationPair {
   int a = 0;
   int b = 0;
@@ -100,6 +111,7 @@ struct Simulation::State {
   CommunicationLayer communication;
   Seams seams;
   std::vector<RobotRuntime> robots;
+  std::vector<b2Body*> bodies;  // robot i's chassis in Box2D
   std::vector<DriveTrainParams> driveParams;  // robots of one type share theirs
   std::vector<char> inWorld;  // each robot's seams' `present`, taken once per sample for its physics steps
   std::vector<ChassisState> chassis;     // each robot's body as of physics step chassisStep
@@ -112,6 +124,7 @@ struct Simulation::State {
   std::int64_t sample = 0;
   std::int64_t step = 0;
   SampleRecord record;
+  std::vector<RecordRow> recordRows;  // one per robot, as the record's robots
   std::vector<SimEvent> events;
   std::array<MetricAccumulator, 4> teamMetrics;
   LeaderReachability reachability;

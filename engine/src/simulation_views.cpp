@@ -15,7 +15,7 @@ void Simulation::State::refreshTopology() {
   const int n = static_cast<int>(robots.size());
   for (int i = 0; i < n; ++i) {
     const bool present = seams.robots[i].present;
-    if (robots[i].body->IsEnabled() != present) robots[i].body->SetEnabled(present);
+    if (bodies[i]->IsEnabled() != present) bodies[i]->SetEnabled(present);
   }
   std::vector<char> isLeader(static_cast<std::size_t>(n)), isActive(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {

@@ -96,6 +96,10 @@ struct SimulationFailure {
   std::string message() const;
 };
 
+/// The first quantity of one robot's record that is not finite ("pose", "estimate xi"...),
+/// or null when all are.
+const char* nonFiniteQuantity(const RobotRecord& robot);
+
 /// The first value of `record` that is not finite, among the robots with `checked[i]`
 /// (those present in the world) and the reference; nothing when all are finite.
 std::optional<SimulationFailure> firstNonFinite(const SampleRecord& record, const std::vector<char>& checked);

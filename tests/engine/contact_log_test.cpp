@@ -105,6 +105,28 @@ TEST(ContactLog, ARobotDrivenIntoAnObstacleNamesIt) {
   EXPECT_GT(snapshot.obstacleLastContact[1], 0.0);
 }
 
+// Each robot's record carries its own period's contact time, back to none once the
+// contact is over: robot 2 leaves the world while the two are jammed.
+TEST(ContactLog, ARobotsRecordShowsItsContactEndingWithIt) {
+  Simulation sim(swap(false));
+  int jammedSamples = 0, freeSamples = 0;
+  while (sim.advance()) {
+    const SampleRecord& rec = sim.lastRecord();
+    if (rec.robots[0].contactTime > 0.0) ++jammedSamples;
+    if (jammedSamples > 10 && sim.seams().robots[1].present) {
+      sim.seams().robots[1].present = false;
+      sim.seams().topologyChanged = true;
+    }
+    if (!sim.seams().robots[1].present && rec.t > 0.0) {
+      // The first sample after the removal still carries the period before it.
+      if (freeSamples++ > 1) EXPECT_EQ(rec.robots[0].contactTime, 0.0) << "at t = " << rec.t;
+      if (freeSamples > 2) EXPECT_EQ(rec.robots[0].contactsStarted, 0);
+    }
+  }
+  EXPECT_GT(jammedSamples, 10);
+  EXPECT_GT(freeSamples, 10);
+}
+
 TEST(ContactLog, SamplesCarryThePeriodsContactsAndTheirSumIsTheTotal) {
   Simulation sim(swap(false));
   std::int64_t started = 0;
@@ -113,6 +135,9 @@ TEST(ContactLog, SamplesCarryThePeriodsContactsAndTheirSumIsTheTotal) {
     started += sim.lastRecord().team.contactsStarted;
     time += sim.lastRecord().team.contactTime;
     EXPECT_EQ(sim.lastRecord().robots[0].contactsStarted, sim.lastRecord().team.contactsStarted);
+    // Two chassis: each one's nearest is the other, at the team's minimum.
+    EXPECT_EQ(sim.lastRecord().robots[0].nearestChassis, sim.lastRecord().team.minChassisDistance);
+    EXPECT_EQ(sim.lastRecord().robots[1].nearestChassis, sim.lastRecord().team.minChassisDistance);
   }
   // The last period's contacts come after the last sample: the run's totals hold them.
   EXPECT_LE(started, sim.teamContacts().contacts);

@@ -84,6 +84,7 @@ Simulation::Simulation(SimulationDef def) : state_(std::make_unique<State>(std::
   s.record.safetyLayer = s.def.safety.enabled;
   s.communication = CommunicationLayer(s.def.estimationGraph, s.def.controlGraph, initial, s.def.messageHistory);
   s.outboxes.resize(static_cast<std::size_t>(n));
+  s.isolatedNow.assign(static_cast<std::size_t>(n), 0);
   s.reportedIsolated.assign(static_cast<std::size_t>(n), 0);
 
   // The formation error is a mean over robot pairs; past maxFormationPairs it is the mean
@@ -236,13 +237,13 @@ void Simulation::State::estimateRobot(std::size_t i, const ReferenceSample& robo
   const EstimatorRate rate =
       estimatorRate(r.role, r.xi, r.xidot, neighbourEstimates, robotReference, def.gamma, def.isolated);
   r.xidot = rate.xidot;
-  r.isolated = rate.isolated;
+  isolatedNow[i] = rate.isolated;
 }
 
 void Simulation::State::reportIsolation() {
   SimEvent isolated, reconnected;
   for (std::size_t i = 0; i < robots.size(); ++i) {
-    const bool now = robots[i].isolated && inTeam(static_cast<int>(i));
+    const bool now = isolatedNow[i] && inTeam(static_cast<int>(i));
     if (now == static_cast<bool>(reportedIsolated[i])) continue;
     reportedIsolated[i] = now;
     (now ? isolated : reconnected).robotIds.push_back(def.robots[i].id);

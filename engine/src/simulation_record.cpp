@@ -78,7 +78,7 @@ void Simulation::State::recordRobot(std::size_t i, const RecordFrame& frame) {
   rec.role = r.role;
   rec.alive = inTeam(static_cast<int>(i));
   rec.present = seams.robots[i].present;
-  rec.isolated = r.isolated && rec.alive;
+  rec.isolated = isolatedNow[i] && rec.alive;
   rec.pose = axlePoseOf(chassis[i], robotDef.type.axleOffset);
   const Vec2 axis = headingAxis(rec.pose.z());
   rec.handPoint = handPoint(rec.pose.head<2>(), axis, d);

@@ -53,7 +53,6 @@ struct RobotRuntime {
   Vec2 error{0.0, 0.0};                           // e_i[k]
   Role role = Role::kSimple;
   bool becameLeader = false;
-  bool isolated = false;
   Random noise;
   std::array<MetricAccumulator, 3> metrics;  // estimation m, estimation rad, tracking
   // The execution model (section 7): the robot's clock, what it read at its last sample,
@@ -130,6 +129,9 @@ struct Simulation::State {
   LeaderReachability reachability;
   // Scratch space reused every sample, so the step allocates nothing.
   std::vector<RobotMessage> outboxes;
+  // Each follower's estimator found no neighbour (eq. 3 cannot run), written by its own
+  // estimator; here and not in RobotRuntime, since reportIsolation reads every robot's.
+  std::vector<char> isolatedNow;
   std::vector<char> reportedIsolated;  // isolation as last reported in an event
   std::vector<char> checkedRobots;     // robots whose record must be finite this sample
   std::optional<SimulationFailure> failure;

@@ -25,8 +25,14 @@ ChassisProximity::ChassisProximity(const std::vector<RobotDef>& robots) {
   robotMin_.assign(n, std::numeric_limits<double>::quiet_NaN());
 }
 
-double ChassisProximity::nearestTo(std::size_t i) const {
-  double best = std::numeric_limits<double>::infinity();
+ChassisProximity::Nearest ChassisProximity::nearestTo(std::size_t i, int hint) const {
+  Nearest best{std::numeric_limits<double>::infinity(), -1};
+  // The chassis nearest at the last sample is most often the nearest still: its distance
+  // now, taken first, rules out most of the others by their bounds alone. (The search
+  // below still measures every chassis that could be nearer, so the minimum is the same.)
+  if (hint >= 0 && static_cast<std::size_t>(hint) != i && !absent_[static_cast<std::size_t>(hint)]) {
+    best = {boxDistance(boxes_[i], boxes_[static_cast<std::size_t>(hint)]), hint};
+  }
   const double reach = reach_[i];
   // Two lower bounds, cheap then closer: the centres' distance less both reaches (most
   // pairs stop here; compared squared, with no root), then the boxes' separation along
@@ -39,15 +45,17 @@ double ChassisProximity::nearestTo(std::size_t i) const {
   std::array<std::pair<double, int>, kWaiting> waiting;  // (separation bound, robot)
   int count = 0;
   const auto measure = [&](double bound, int j) {
-    if (bound < best) best = std::min(best, boxDistance(boxes_[i], boxes_[static_cast<std::size_t>(j)]));
+    if (bound >= best.distance) return;
+    const double d = boxDistance(boxes_[i], boxes_[static_cast<std::size_t>(j)]);
+    if (d < best.distance) best = {d, j};
   };
   grid_.forEachOutwards(
       centres_[i],
       [&](int other) {
         const auto j = static_cast<std::size_t>(other);
-        if (j == i) return;
+        if (j == i || other == best.index) return;
         const Vec2 gap = centres_[j] - centres_[i];
-        const double farEnough = best + reach + reach_[j] + kBoundMargin;  // inf until a first
+        const double farEnough = best.distance + reach + reach_[j] + kBoundMargin;  // inf until a first
         if (gap.squaredNorm() >= farEnough * farEnough) return;
         const double bound = separationAlongCentres(boxes_[i], boxes_[j]) - kBoundMargin;
         if (count < kWaiting) {
@@ -61,7 +69,7 @@ double ChassisProximity::nearestTo(std::size_t i) const {
         std::iter_swap(waiting.begin(), std::min_element(waiting.begin(), waiting.begin() + count));
         for (int k = 0; k < count; ++k) measure(waiting[k].first, waiting[k].second);
         count = 0;
-        return ringBound - reach - maxReach_ >= best;
+        return ringBound - reach - maxReach_ >= best.distance;
       });
   return best;
 }
@@ -84,9 +92,15 @@ void ChassisProximity::measure(SampleRecord& record, RobotParallel& parallel) {
     team = std::numeric_limits<double>::infinity();
   }
   nearest_.resize(n);
+  nearestIndex_.resize(n, -1);
   parallel.forEach(n, [&](std::size_t i) {
-    const bool measured = !absent_[i] && present >= 2;
-    nearest_[i] = measured ? nearestTo(i) : std::numeric_limits<double>::quiet_NaN();
+    if (absent_[i] || present < 2) {
+      nearest_[i] = std::numeric_limits<double>::quiet_NaN();
+      return;
+    }
+    const Nearest found = nearestTo(i, nearestIndex_[i]);
+    nearest_[i] = found.distance;
+    nearestIndex_[i] = found.index;
   });
   for (std::size_t i = 0; i < n; ++i) {
     if (absent_[i] || present < 2) continue;

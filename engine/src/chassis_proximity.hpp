@@ -39,10 +39,16 @@ class ChassisProximity {
   double robotMinimum(int index) const { return robotMin_[static_cast<std::size_t>(index)]; }
 
  private:
-  double nearestTo(std::size_t i) const;
+  struct Nearest {
+    double distance;  // m, box to box
+    int index;        // the robot, -1 for none
+  };
+  /// Robot i's nearest chassis; `hint` is a robot to measure first (-1: none).
+  Nearest nearestTo(std::size_t i, int hint) const;
 
   std::vector<double> length_, width_, axleOffset_, reach_;  // per robot; reach = circumradius
   std::vector<double> nearest_;  // per robot: the last measure's distance, NaN when not measured
+  std::vector<int> nearestIndex_;  // per robot: the robot it found nearest, -1 for none
   double maxReach_ = 0.0;
   NeighbourGrid grid_;
   std::vector<OrientedBox> boxes_;

@@ -16,6 +16,7 @@ formsim_add_test_binary(formsim_engine_tests
     metrics_test.cpp
     barrier_qp_test.cpp
     chassis_geometry_test.cpp
+    chassis_proximity_test.cpp
     neighbour_grid_test.cpp
     safety_filter_test.cpp
     contact_log_test.cpp

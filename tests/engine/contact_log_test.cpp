@@ -119,8 +119,10 @@ TEST(ContactLog, ARobotsRecordShowsItsContactEndingWithIt) {
     }
     if (!sim.seams().robots[1].present && rec.t > 0.0) {
       // The first sample after the removal still carries the period before it.
-      if (freeSamples++ > 1) EXPECT_EQ(rec.robots[0].contactTime, 0.0) << "at t = " << rec.t;
-      if (freeSamples > 2) EXPECT_EQ(rec.robots[0].contactsStarted, 0);
+      if (freeSamples++ > 1) {
+        EXPECT_EQ(rec.robots[0].contactTime, 0.0) << "at t = " << rec.t;
+        EXPECT_EQ(rec.robots[0].contactsStarted, 0) << "at t = " << rec.t;
+      }
     }
   }
   EXPECT_GT(jammedSamples, 10);

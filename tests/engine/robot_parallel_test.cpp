@@ -56,7 +56,9 @@ TEST(RobotParallel, RunsBackgroundAlongsideForeground) {
     EXPECT_EQ(background, 1);
     EXPECT_EQ(foreground, 1);
     EXPECT_EQ(std::vector<int>(runs.size(), 1), runs);
-    if (overlaps) EXPECT_TRUE(sawForeground) << "the background did not run alongside the foreground";
+    if (overlaps) {
+      EXPECT_TRUE(sawForeground) << "the background did not run alongside the foreground";
+    }
   }
 }
 

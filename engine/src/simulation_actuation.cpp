@@ -56,9 +56,6 @@ void Simulation::State::actuateBatch(std::size_t batch, bool viaCopies) {
   }
   DriveResult result[kDriveTrainLanes];
   solveDriveTrains(lane, count, h, result);
-  if (viaCopies) {
-    for (std::size_t i = begin; i < end; ++i) impulses[i].any = false;
-  }
   for (int l = 0; l < count; ++l) {
     const DriveResult& d = result[l];
     RobotRuntime& r = robots[robot[l]];
@@ -77,8 +74,8 @@ void Simulation::State::actuateBatch(std::size_t batch, bool viaCopies) {
 void Simulation::State::prefetchBatch(std::size_t batch, bool viaCopies) const {
   // A team too large for the cache waits on memory for each robot's Box2D body and runtime
   // state: ask for the bodies (pose and velocity, their first two lines) of a batch a
-  // little ahead while this one is solved, and further ahead for the runtime state that
-  // holds their pointers. The bodies' copy is read in order, which the processor foresees.
+  // little ahead while this one is solved, and for the runtime state (wheels, set points,
+  // slip) further ahead. The bodies' copy is read in order, which the processor foresees.
   constexpr std::size_t kBodiesAhead = 2, kStateAhead = 4;
   const std::size_t n = robots.size(), lanes = kDriveTrainLanes;
   const std::size_t bodies = (batch + kBodiesAhead) * lanes, states = (batch + kStateAhead) * lanes;
@@ -105,6 +102,7 @@ void Simulation::State::apply(b2Body& body, const ChassisImpulse& impulse) {
 }
 
 void Simulation::State::applyImpulses() {
+  // Only robots in the world had a drive train solved, and so an impulse written, this step.
   constexpr std::size_t kAhead = 8;  // bodies asked for ahead of their turn
   const std::size_t n = robots.size();
   for (std::size_t i = 0; i < n; ++i) {

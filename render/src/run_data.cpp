@@ -7,8 +7,12 @@ namespace formsim::render {
 
 namespace {
 
-// A robot id as the CSV writes it: an integer.
-std::string idText(double v) { return std::isfinite(v) ? std::to_string(static_cast<long long>(v)) : "?"; }
+// A robot id as the CSV writes it: an integer. A damaged file's value out of the range
+// of integers a double holds exactly (or not a number) shows as "?".
+std::string idText(double v) {
+  constexpr double kExactIntegers = 9007199254740992.0;  // 2^53
+  return std::abs(v) < kExactIntegers ? std::to_string(static_cast<long long>(v)) : "?";
+}
 
 std::string roleText(double v) {
   if (!std::isfinite(v) || v < 0 || v > 2) return "";

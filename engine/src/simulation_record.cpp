@@ -8,8 +8,48 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace formsim::engine {
+
+namespace {
+
+struct PairErrorSum {
+  double sum = 0.0;
+  int count = 0;
+};
+
+// The formation error's terms |distance - desired| of the pairs whose robots are both in
+// the team, added in pair order (so the mean has the same bits for any thread count).
+// The sum is a chain, each addition waiting on the last; the roots are not: two pairs
+// share one SSE2 root, correctly rounded as std::sqrt is, and the processor works out the
+// next pairs' roots while the chain goes on. The bits are those of one pair at a time.
+PairErrorSum sumPairErrors(const std::vector<FormationPair>& pairs, const std::vector<RecordRow>& rows) {
+  PairErrorSum total;
+  const auto add = [&total, &rows](const FormationPair& p, double distance) {
+    if (!rows[p.a].alive || !rows[p.b].alive) return;
+    total.sum += std::abs(distance - p.desiredDistance);
+    ++total.count;
+  };
+  const auto gap = [&rows](const FormationPair& p) { return Vec2(rows[p.a].handPoint - rows[p.b].handPoint); };
+  std::size_t k = 0;
+#if defined(__SSE2__)
+  for (; k + 2 <= pairs.size(); k += 2) {
+    const Vec2 first = gap(pairs[k]), second = gap(pairs[k + 1]);
+    const __m128d dx = _mm_set_pd(second.x(), first.x()), dy = _mm_set_pd(second.y(), first.y());
+    alignas(16) double distance[2];
+    _mm_store_pd(distance, _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy))));
+    add(pairs[k], distance[0]);
+    add(pairs[k + 1], distance[1]);
+  }
+#endif
+  for (; k < pairs.size(); ++k) add(pairs[k], gap(pairs[k]).norm());
+  return total;
+}
+
+}  // namespace
 
 void Simulation::State::recordSample() {
   const RecordFrame frame = recordRobots();
@@ -47,23 +87,9 @@ void Simulation::State::recordTeam() {
 }
 
 void Simulation::State::recordTeamFromRecord(const RecordFrame& frame) {
-  // Each pair's error on the robot threads (the reads are scattered over the team), then
-  // their sum in pair order on this one, so the mean has the same bits for any count.
-  pairErrors.resize(pairs.size());
-  parallel.forEach(pairs.size(), [this](std::size_t k) {
-    const FormationPair& p = pairs[k];
-    const RecordRow &a = recordRows[p.a], &b = recordRows[p.b];
-    pairErrors[k] = a.alive && b.alive ? std::abs((a.handPoint - b.handPoint).norm() - p.desiredDistance) : -1.0;
-  });
-  double pairSum = 0.0;
-  int pairCount = 0;
-  for (const double error : pairErrors) {
-    if (error < 0.0) continue;
-    pairSum += error;
-    ++pairCount;
-  }
+  const PairErrorSum pairSum = sumPairErrors(pairs, recordRows);
   TeamSample& team = record.team;
-  team.formationError = pairCount > 0 ? pairSum / pairCount : 0.0;
+  team.formationError = pairSum.count > 0 ? pairSum.sum / pairSum.count : 0.0;
   proximity.measure(record, parallel);  // the chassis' distances at t
   if (team.liveRobots > 0) {
     for (Metric m : kAllMetrics) teamMetrics[static_cast<int>(m)].add(team.value(m), frame.settled);

@@ -117,7 +117,6 @@ struct Simulation::State {
   std::int64_t chassisStep = -1;
   std::vector<ChassisImpulse> impulses;  // scratch: each drive train's impulses of this step
   std::vector<FormationPair> pairs;
-  std::vector<double> pairErrors;  // scratch: |distance - desired| per pair, negative: not counted
   std::optional<ReferenceSample> referenceOverride;
   ReferenceSample reference;
   std::int64_t sample = 0;

@@ -8,6 +8,11 @@ namespace formsim::engine {
 
 namespace {
 constexpr double kBoundMargin = 1e-6;  // m, far above the rounding of a bound in metres
+
+// The smaller bound first; between equal bounds, the lower robot index.
+bool closer(const ChassisProximity::Candidate& a, const ChassisProximity::Candidate& b) {
+  return a.bound < b.bound || (!(b.bound < a.bound) && a.robot < b.robot);
+}
 }  // namespace
 
 ChassisProximity::ChassisProximity(const std::vector<RobotDef>& robots) {
@@ -23,15 +28,51 @@ ChassisProximity::ChassisProximity(const std::vector<RobotDef>& robots) {
   centres_.resize(n);
   absent_.resize(n);
   robotMin_.assign(n, std::numeric_limits<double>::quiet_NaN());
+  // How far past the nearest a search notes the chassis it keeps: wider keeps them valid
+  // for more samples of motion, at more chassis measured each sample.
+  keepWithin_ = 2.0 * maxReach_;
 }
 
-ChassisProximity::Nearest ChassisProximity::nearestTo(std::size_t i, int hint) const {
+ChassisProximity::Nearest ChassisProximity::nearestKept(std::size_t i) const {
+  const Kept& kept = kept_[i];
   Nearest best{std::numeric_limits<double>::infinity(), -1};
-  // The chassis nearest at the last sample is most often the nearest still: its distance
+  if (kept.count < 0) return best;
+  const double reach = reach_[i];
+  for (int k = 0; k < kept.count; ++k) {
+    const auto j = static_cast<std::size_t>(kept.robots[static_cast<std::size_t>(k)]);
+    if (absent_[j]) continue;
+    // The bounds of search(), kept a margin above rounding, so that a tie is measured.
+    const Vec2 gap = centres_[j] - centres_[i];
+    const double farEnough = best.distance + reach + reach_[j] + kBoundMargin;
+    if (gap.squaredNorm() >= farEnough * farEnough) continue;
+    if (separationAlongCentres(boxes_[i], boxes_[j]) - kBoundMargin >= best.distance) continue;
+    const double d = boxDistance(boxes_[i], boxes_[j]);
+    if (d < best.distance) best = {d, static_cast<int>(j)};
+  }
+  // Since the search, robot i and any other chassis each moved at most by motion_'s
+  // growth, so no chassis left out is nearer than this now.
+  const double othersNow = kept.others - 2.0 * (motion_ - kept.motionAtSearch) - kBoundMargin;
+  if (!(best.distance < othersNow)) best = {std::numeric_limits<double>::infinity(), -1};
+  return best;
+}
+
+ChassisProximity::Nearest ChassisProximity::search(std::size_t i, Kept& kept) const {
+  Nearest best{std::numeric_limits<double>::infinity(), -1};
+  // The chassis nearest at the last search is most often the nearest still: its distance
   // now, taken first, rules out most of the others by their bounds alone. (The search
   // below still measures every chassis that could be nearer, so the minimum is the same.)
+  const int hint = kept.count > 0 ? kept.robots[0] : -1;
+  // Every chassis whose bound comes within keepWithin_ of the nearest is noted for
+  // nearestKept(); the bounds of the others are then all at least that far.
+  Candidate noted[kNoted];  // left uninitialised: only the first notedCount are read
+  int notedCount = 0;
+  const auto note = [&](double bound, int j) {
+    if (notedCount < kNoted) noted[notedCount] = {bound, j};  // more: none is kept
+    ++notedCount;
+  };
   if (hint >= 0 && static_cast<std::size_t>(hint) != i && !absent_[static_cast<std::size_t>(hint)]) {
     best = {boxDistance(boxes_[i], boxes_[static_cast<std::size_t>(hint)]), hint};
+    note(best.distance, hint);
   }
   const double reach = reach_[i];
   // Two lower bounds, cheap then closer: the centres' distance less both reaches (most
@@ -42,9 +83,10 @@ ChassisProximity::Nearest ChassisProximity::nearestTo(std::size_t i, int hint) c
   // closest bound is measured first: most often it is the nearest, and its distance rules
   // out the rest by their bounds.
   constexpr int kWaiting = 16;
-  std::array<std::pair<double, int>, kWaiting> waiting;  // (separation bound, robot)
+  Candidate waiting[kWaiting];
   int count = 0;
   const auto measure = [&](double bound, int j) {
+    if (bound < best.distance + keepWithin_) note(bound, j);
     if (bound >= best.distance) return;
     const double d = boxDistance(boxes_[i], boxes_[static_cast<std::size_t>(j)]);
     if (d < best.distance) best = {d, j};
@@ -53,25 +95,68 @@ ChassisProximity::Nearest ChassisProximity::nearestTo(std::size_t i, int hint) c
       centres_[i],
       [&](int other) {
         const auto j = static_cast<std::size_t>(other);
-        if (j == i || other == best.index) return;
+        if (j == i || other == hint) return;
         const Vec2 gap = centres_[j] - centres_[i];
-        const double farEnough = best.distance + reach + reach_[j] + kBoundMargin;  // inf until a first
+        const double farEnough = best.distance + keepWithin_ + reach + reach_[j] + kBoundMargin;  // inf until a first
         if (gap.squaredNorm() >= farEnough * farEnough) return;
         const double bound = separationAlongCentres(boxes_[i], boxes_[j]) - kBoundMargin;
         if (count < kWaiting) {
-          waiting[static_cast<std::size_t>(count++)] = {bound, other};
+          waiting[count++] = {bound, other};
         } else {
           measure(bound, other);  // a crowded ring: the rest in the order found
         }
       },
       [&](double ringBound) {
         // The closest bound first, then the rest in the order found.
-        std::iter_swap(waiting.begin(), std::min_element(waiting.begin(), waiting.begin() + count));
-        for (int k = 0; k < count; ++k) measure(waiting[k].first, waiting[k].second);
+        std::iter_swap(waiting, std::min_element(waiting, waiting + count, closer));
+        for (int k = 0; k < count; ++k) measure(waiting[k].bound, waiting[k].robot);
         count = 0;
-        return ringBound - reach - maxReach_ >= best.distance;
+        return ringBound - reach - maxReach_ >= best.distance + keepWithin_;
       });
+  keep(kept, best, noted, notedCount);
   return best;
+}
+
+void ChassisProximity::keep(Kept& kept, const Nearest& best, const Candidate* noted, int count) const {
+  kept.count = -1;
+  if (best.index < 0 || count > kNoted) return;  // too many near: search again next time
+  kept.motionAtSearch = motion_;
+  kept.others = best.distance + keepWithin_;
+  kept.robots[0] = best.index;
+  kept.count = 1;
+  for (int k = 0; k < count; ++k) {
+    const auto [bound, j] = noted[k];
+    if (j == best.index || bound >= best.distance + keepWithin_) continue;
+    if (kept.count < kKept) {
+      kept.robots[static_cast<std::size_t>(kept.count++)] = j;
+    } else {
+      kept.others = std::min(kept.others, bound);  // left out: the bound must cover it
+    }
+  }
+}
+
+void ChassisProximity::accountMotion() {
+  // A point of a chassis moves by at most its centre's move plus its reach times the
+  // change of its heading's unit vector (the chord of its turn).
+  const std::size_t n = boxes_.size();
+  bool arrived = lastBoxes_.size() != n;
+  double moved2 = 0.0, turned2 = 0.0;
+  for (std::size_t i = 0; i < n && !arrived; ++i) {
+    if (absent_[i]) continue;
+    arrived = lastAbsent_[i] != 0;
+    const double m = (boxes_[i].centre - lastBoxes_[i].centre).squaredNorm();
+    const double t = (boxes_[i].axis - lastBoxes_[i].axis).squaredNorm();
+    if (!(m <= moved2)) moved2 = m;  // NaN too: it makes the motion NaN
+    if (!(t <= turned2)) turned2 = t;
+  }
+  const double motion = std::sqrt(moved2) + maxReach_ * std::sqrt(turned2) + kBoundMargin;
+  if (arrived || !std::isfinite(motion)) {
+    for (Kept& kept : kept_) kept.count = -1;  // a chassis no search has seen, or a jump
+  } else {
+    motion_ += motion;
+  }
+  lastBoxes_ = boxes_;
+  lastAbsent_ = absent_;
 }
 
 void ChassisProximity::place(std::size_t i, const RobotRecord& rec, const Vec2& axis) {
@@ -83,25 +168,32 @@ void ChassisProximity::place(std::size_t i, const RobotRecord& rec, const Vec2& 
 
 void ChassisProximity::measure(SampleRecord& record, RobotParallel& parallel) {
   const std::size_t n = record.robots.size();
+  accountMotion();
   const auto present = static_cast<int>(std::count(absent_.begin(), absent_.end(), 0));
-  double team = std::numeric_limits<double>::quiet_NaN();
-  if (present >= 2) {
+  nearest_.resize(n);
+  kept_.resize(n);
+  searching_.assign(n, 0);
+  // Most robots' nearest is among the chassis kept from their last search; the others
+  // search the grid.
+  parallel.forEach(n, [&](std::size_t i) {
+    nearest_[i] = std::numeric_limits<double>::quiet_NaN();
+    if (absent_[i] || present < 2) return;
+    const Nearest found = nearestKept(i);
+    if (found.index >= 0) {
+      nearest_[i] = found.distance;
+    } else {
+      searching_[i] = 1;
+    }
+  });
+  if (std::find(searching_.begin(), searching_.end(), 1) != searching_.end()) {
     // About a cell per chassis: a nearest-neighbour search then stops a ring or two out
     // in a spread team, instead of crossing rings of empty cells.
     grid_.build(centres_, absent_, std::max(4.0 * maxReach_, 0.5), 1.0);
-    team = std::numeric_limits<double>::infinity();
+    parallel.forEach(n, [&](std::size_t i) {
+      if (searching_[i]) nearest_[i] = search(i, kept_[i]).distance;
+    });
   }
-  nearest_.resize(n);
-  nearestIndex_.resize(n, -1);
-  parallel.forEach(n, [&](std::size_t i) {
-    if (absent_[i] || present < 2) {
-      nearest_[i] = std::numeric_limits<double>::quiet_NaN();
-      return;
-    }
-    const Nearest found = nearestTo(i, nearestIndex_[i]);
-    nearest_[i] = found.distance;
-    nearestIndex_[i] = found.index;
-  });
+  double team = present >= 2 ? std::numeric_limits<double>::infinity() : std::numeric_limits<double>::quiet_NaN();
   for (std::size_t i = 0; i < n; ++i) {
     if (absent_[i] || present < 2) continue;
     team = std::min(team, nearest_[i]);

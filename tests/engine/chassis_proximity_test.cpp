@@ -1,7 +1,10 @@
 // Each robot's nearest chassis (engine/src/chassis_proximity.cpp): the grid search, which
 // measures last sample's nearest first, gives the same bits as measuring every pair, for
 // teams spread out and packed, robots of two types, robots out of the world, and chassis
-// that move and turn between samples so that the nearest changes.
+// that move and turn between samples so that the nearest changes. A team that moves
+// little from sample to sample is served mostly by the chassis each search kept, and
+// those give the same bits too, through robots that creep closer, leave and come back,
+// and jump.
 #include "chassis_proximity.hpp"
 
 #include <formsim/engine/angle.hpp>
@@ -90,6 +93,64 @@ TEST(ChassisProximity, TheSearchFindsTheNearestOfEveryPairBitForBit) {
   for (int threads : {1, 2}) {
     expectSearchMatchesEveryPair(2.0, threads);   // spread out: the nearest a ring or two away
     expectSearchMatchesEveryPair(0.45, threads);  // packed: many chassis within reach
+  }
+}
+
+// A formation on the move: every chassis drives along at the same speed with a little
+// jitter, so most samples need no search. Along the way a chassis creeps towards one it
+// was not near (so its nearest changes between searches), robots leave and come back, and
+// one jumps next to another.
+void expectKeptMatchEveryPair(double spacing, int threads) {
+  SCOPED_TRACE("spacing " + std::to_string(spacing) + " m, " + std::to_string(threads) + " threads");
+  const int n = 200;
+  const std::vector<RobotDef> robots = twoTypes(n);
+  ChassisProximity proximity(robots);
+  RobotParallel parallel(threads);
+  SampleRecord record;
+  record.robots.resize(n);
+  Random random = Random::stream(11, StreamPurpose::kSensorNoise, 0);
+  std::vector<Eigen::Vector3d> poses(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) poses[i] = {spacing * (i % 20), spacing * (i / 20), 0.1 * (i % 7)};
+  const int samples = 120;
+  int served = 0, searched = 0;
+  for (int sample = 0; sample < samples; ++sample) {
+    for (int i = 0; i < n; ++i) {
+      RobotRecord& rec = record.robots[i];
+      poses[i] += Eigen::Vector3d(0.01 + random.uniform(-0.002, 0.002), random.uniform(-0.002, 0.002),
+                                  random.uniform(-0.02, 0.02));
+      if (i == 21) poses[i].y() += 0.004 * spacing;  // creeps up on the row above
+      rec.pose = poses[i];
+      rec.present = !(i == 45 && sample >= 30 && sample < 50);
+      proximity.place(static_cast<std::size_t>(i), rec, headingAxis(rec.pose.z()));
+    }
+    if (sample == 80) {  // robot 130 is carried right beside robot 64
+      poses[130] = poses[64] + Eigen::Vector3d(0.0, 0.45, 0.0);
+      record.robots[130].pose = poses[130];
+      proximity.place(130, record.robots[130], headingAxis(poses[130].z()));
+    }
+    proximity.measure(record, parallel);
+    proximity.publish(record, parallel);
+    searched += proximity.searchedLastMeasure();
+    served += n - proximity.searchedLastMeasure() - (record.robots[45].present ? 0 : 1);
+    double team = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i) {
+      const RobotRecord& rec = record.robots[i];
+      if (!rec.present) continue;
+      const double expected = bruteNearest(robots, record, static_cast<std::size_t>(i));
+      ASSERT_EQ(rec.nearestChassis, expected) << "robot " << i << " at sample " << sample;
+      team = std::min(team, expected);
+    }
+    EXPECT_EQ(record.team.minChassisDistance, team) << "sample " << sample;
+  }
+  // Both ways were taken, the kept chassis far more often.
+  EXPECT_GT(searched, n);
+  EXPECT_GT(served, 5 * searched);
+}
+
+TEST(ChassisProximity, TheKeptChassisGiveTheNearestOfEveryPairBitForBit) {
+  for (int threads : {1, 2}) {
+    expectKeptMatchEveryPair(2.0, threads);
+    expectKeptMatchEveryPair(0.6, threads);
   }
 }
 

@@ -93,60 +93,83 @@ struct LaneSolve {
   // gather() sets every lane of these (left uninitialised: zeroing them costs as much as a
   // sweep).
   Lanes vx, vy, w, vx0, vy0, w0;
+  Lanes cosHeading, sinHeading;
   Lanes invMass, invInertia, radius, invWheelInertia, wheelInertia, axle, grip, grip2, rollingLimit;
-  Lanes spin[2], target[2], motorLimit[2], side[2], rollingMass[2], sidewaysMass[2];
+  Lanes servoBlend, torqueLimit;
+  Lanes spin[2], servo[2], target[2], motorLimit[2], side[2], rollingMass[2], sidewaysMass[2];
   LaneMask turns[2];  // a locked wheel neither resists, nor is driven, nor spins
-  double slip[2][W];
+  Lanes slip[2];
   Lanes motor[2]{}, rolling[2]{}, longitudinal[2]{}, sideways[2]{};  // accumulated impulses
 
   [[gnu::always_inline]] void gather(const DriveTrainLane* lane, int count, double h) {
+    // A batch is most often of one robot type: its constants are then set once for every
+    // lane, not lane by lane.
+    bool oneType = true;
+    for (int l = 1; l < count; ++l) oneType = oneType && lane[l].params == lane[0].params;
+    if (oneType) {
+      gatherType(*lane[0].params, h, -1);
+    } else {
+      for (int l = 0; l < W; ++l) gatherType(*lane[l < count ? l : 0].params, h, l);
+    }
+    Lanes gain[2]{}, setPoint[2]{};
     for (int l = 0; l < W; ++l) {
       const DriveTrainLane& in = lane[l < count ? l : 0];
-      const DriveTrainParams& p = *in.params;
-      const double c = in.cosHeading, s = in.sinHeading;
       const Vec2& v = in.chassis.linear;
-      vx[l] = c * v.x() + s * v.y();
-      vy[l] = -s * v.x() + c * v.y();
+      cosHeading[l] = in.cosHeading;
+      sinHeading[l] = in.sinHeading;
+      vx[l] = in.cosHeading * v.x() + in.sinHeading * v.y();
+      vy[l] = -in.sinHeading * v.x() + in.cosHeading * v.y();
       w[l] = in.chassis.angular;
-      invMass[l] = p.invMass;
-      invInertia[l] = p.invInertia;
-      radius[l] = p.wheelRadius;
-      invWheelInertia[l] = p.invWheelInertia;
-      wheelInertia[l] = 1.0 / p.invWheelInertia;
-      axle[l] = p.axleOffset;
-      grip[l] = p.gripLimit * h;
-      grip2[l] = grip[l] * grip[l];
-      rollingLimit[l] = p.rollingLimit * h;
-      side[0][l] = p.halfBase;
-      side[1][l] = -p.halfBase;
-      for (int k = 0; k < 2; ++k) gatherWheel(in, k, l, l < count, h);
+      const DriveTrainParams& p = *in.params;
+      const WheelDrive& drive = *in.drive;
+      for (int k = 0; k < 2; ++k) {
+        const WheelState& wheel = (*in.wheels)[k];
+        const bool locked = drive.locked[k];
+        gain[k][l] = drive.gain[k];
+        setPoint[k][l] = drive.setPoint[k];
+        spin[k][l] = locked ? 0.0 : wheel.spin;
+        servo[k][l] = locked ? 0.0 : wheel.servoTarget;
+        rollingMass[k][l] = locked ? p.lockedRollingMass[k] : p.rollingMass[k];
+        turns[k][l] = locked ? 0 : -1;
+      }
+    }
+    for (int k = 0; k < 2; ++k) {
+      // The speed servo follows its set point with a first-order response and, like a
+      // real motor controller with integral action, holds that speed against any load the
+      // torque limit allows.
+      const Lanes command = gain[k] * setPoint[k] / radius;
+      servo[k] += (command - servo[k]) * servoBlend;
+      target[k] = turns[k] ? servo[k] : Lanes{};
+      motorLimit[k] = torqueLimit * gain[k] * h;
+      slip[k] = spin[k] * radius - (vx - w * side[k]);
     }
     vx0 = vx;
     vy0 = vy;
     w0 = w;
   }
 
-  [[gnu::always_inline]] void gatherWheel(const DriveTrainLane& in, int k, int l, bool used, double h) {
-    const DriveTrainParams& p = *in.params;
-    const WheelDrive& drive = *in.drive;
-    WheelState wheel = (*in.wheels)[k];
-    if (drive.locked[k]) {
-      wheel.spin = 0.0;
-      wheel.servoTarget = 0.0;
-    }
-    // The speed servo follows its set point with a first-order response and, like a real
-    // motor controller with integral action, holds that speed against any load the torque
-    // limit allows.
-    const double command = drive.gain[k] * drive.setPoint[k] / p.wheelRadius;
-    wheel.servoTarget += (command - wheel.servoTarget) * p.servoBlend;
-    if (used) (*in.wheels)[k] = wheel;
-    target[k][l] = drive.locked[k] ? 0.0 : wheel.servoTarget;
-    motorLimit[k][l] = p.torqueLimit * drive.gain[k] * h;
-    rollingMass[k][l] = drive.locked[k] ? p.lockedRollingMass[k] : p.rollingMass[k];
-    sidewaysMass[k][l] = p.sidewaysMass[k];
-    turns[k][l] = drive.locked[k] ? 0 : -1;
-    spin[k][l] = wheel.spin;
-    slip[k][l] = wheel.spin * p.wheelRadius - (vx[l] - w[l] * side[k][l]);
+  // The constants of a robot type, into lane l, or into every lane for l = -1.
+  [[gnu::always_inline]] void gatherType(const DriveTrainParams& p, double h, int l) {
+    const auto set = [l](Lanes& lanes, double value) {
+      for (int m = 0; m < W; ++m) {
+        if (l < 0 || m == l) lanes[m] = value;
+      }
+    };
+    set(invMass, p.invMass);
+    set(invInertia, p.invInertia);
+    set(radius, p.wheelRadius);
+    set(invWheelInertia, p.invWheelInertia);
+    set(wheelInertia, 1.0 / p.invWheelInertia);
+    set(axle, p.axleOffset);
+    set(grip, p.gripLimit * h);
+    set(grip2, (p.gripLimit * h) * (p.gripLimit * h));
+    set(rollingLimit, p.rollingLimit * h);
+    set(servoBlend, p.servoBlend);
+    set(torqueLimit, p.torqueLimit);
+    set(side[0], p.halfBase);
+    set(side[1], -p.halfBase);
+    set(sidewaysMass[0], p.sidewaysMass[0]);
+    set(sidewaysMass[1], p.sidewaysMass[1]);
   }
 
   // One sequential-impulse pass over wheel k's motor and tyre.
@@ -187,17 +210,21 @@ struct LaneSolve {
   }
 
   [[gnu::always_inline]] void scatter(const DriveTrainLane* lane, int count, double h, DriveResult* result) const {
+    // Back to the world frame, and from velocity changes to impulses.
+    const Lanes dvx = vx - vx0, dvy = vy - vy0;
+    const Lanes linearX = (cosHeading * dvx - sinHeading * dvy) / invMass;
+    const Lanes linearY = (sinHeading * dvx + cosHeading * dvy) / invMass;
+    const Lanes angular = (w - w0) / invInertia;
     for (int l = 0; l < count; ++l) {
       for (int k = 0; k < 2; ++k) {
         WheelState& wheel = (*lane[l].wheels)[k];
         wheel.spin = spin[k][l];
         wheel.angle += wheel.spin * h;
+        wheel.servoTarget = servo[k][l];
         result[l].slip[k] = slip[k][l];
       }
-      const double c = lane[l].cosHeading, s = lane[l].sinHeading;
-      const double dvx = vx[l] - vx0[l], dvy = vy[l] - vy0[l];
-      result[l].linearImpulse = Vec2(c * dvx - s * dvy, s * dvx + c * dvy) / invMass[l];
-      result[l].angularImpulse = (w[l] - w0[l]) / invInertia[l];
+      result[l].linearImpulse = Vec2(linearX[l], linearY[l]);
+      result[l].angularImpulse = angular[l];
     }
   }
 };

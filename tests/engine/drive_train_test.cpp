@@ -276,19 +276,22 @@ TEST(DriveTrain, SimulationRobotCreepsAtAFrozenSlowSetPoint) {
   EXPECT_NEAR(sim.lastRecord().robots[0].pose.y(), 0.0, 1e-4);
 }
 
-TEST(DriveTrain, BatchedSolveGivesEachRobotItsOwnSolveBitForBit) {
-  std::printf("vector path here: %s\n", widestLanes() == LaneWidth::kFour ? "four lanes (AVX2)" : "two lanes");
-  // A batch of robots unlike each other (two floors, a locked wheel, a saturating launch,
-  // a sideways slide, a spin), stepped 200 times alone and as one batch: the same bits
-  // throughout.
+namespace {
+
+// A batch of robots unlike each other (two floors unless `oneFloor`, a locked wheel, a
+// saturating launch, a sideways slide, a spin), stepped 200 times alone and as one batch:
+// the same bits throughout. A batch of one robot type takes its constants once for all
+// lanes, a mixed one lane by lane.
+void expectBatchMatchesEachAlone(bool oneFloor) {
+  SCOPED_TRACE(oneFloor ? "one floor" : "two floors");
   const DriveTrainParams grippy = makeDriveTrainParams(amigoBotType(), 0.8, 9.81, kH);
-  const DriveTrainParams icy = makeDriveTrainParams(amigoBotType(), 0.1, 9.81, kH);
+  const DriveTrainParams icy = oneFloor ? grippy : makeDriveTrainParams(amigoBotType(), 0.1, 9.81, kH);
   std::array<const DriveTrainParams*, kDriveTrainLanes> params{};
   std::array<WheelDrive, kDriveTrainLanes> drive{};
   std::array<std::array<WheelState, 2>, kDriveTrainLanes> alone{}, batched{};
   std::array<ChassisVelocity, kDriveTrainLanes> velocity{};
   for (int l = 0; l < kDriveTrainLanes; ++l) {
-    params[l] = l % 2 == 0 ? &grippy : &icy;
+    params[l] = l % 2 == 0 || oneFloor ? &grippy : &icy;
     drive[l] = both(std::array<double, 4>{0.3, 0.75, 0.2, -0.4}[l % 4] * (l < 4 ? 1.0 : 0.5));
   }
   drive[2].locked = {true, false};
@@ -337,4 +340,12 @@ TEST(DriveTrain, BatchedSolveGivesEachRobotItsOwnSolveBitForBit) {
   EXPECT_EQ(batched[2][0].spin, 0.0);
   EXPECT_EQ(batched[6][1].spin, 0.0);
   EXPECT_GT(std::abs(batched[1][0].spin * icy.wheelRadius - velocity[1].linear.norm()), 0.0);
+}
+
+}  // namespace
+
+TEST(DriveTrain, BatchedSolveGivesEachRobotItsOwnSolveBitForBit) {
+  std::printf("vector path here: %s\n", widestLanes() == LaneWidth::kFour ? "four lanes (AVX2)" : "two lanes");
+  expectBatchMatchesEachAlone(false);
+  expectBatchMatchesEachAlone(true);
 }

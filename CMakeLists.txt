@@ -41,6 +41,9 @@ if(FORMSIM_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No multiply-add is fused, whatever instructions the target has: the same bits on every
+# processor and with any -march (the drive train picks its vector width at run time).
+add_compile_options(-ffp-contract=off)
 # GCC 12 reports -Wrestrict, -Warray-bounds and -Wstringop-overflow falsely inside
 # std::string when it inlines its copies at -O2 and above (GCC bugs 105329 and 105651, fixed
 # in GCC 13): the warnings point into the library's headers, not at this code. Real

@@ -26,6 +26,11 @@ struct Vector<4> {
   using Lanes = double __attribute__((vector_size(32)));
   using Mask = std::int64_t __attribute__((vector_size(32)));
 };
+template <>
+struct Vector<8> {
+  using Lanes = double __attribute__((vector_size(64)));
+  using Mask = std::int64_t __attribute__((vector_size(64)));
+};
 
 // Adds the impulse `push` to an accumulated one clamped to [-limit, limit], and leaves in
 // `push` what was applied. The selects are std::clamp's comparisons, so NaN and signed
@@ -248,19 +253,29 @@ template <int W>
   if (secondCount > 0) second.scatter(lane + W, secondCount, h, result + W);
 }
 
-// Eight lanes, two AVX registers, where the processor has AVX2 (the same bits: AVX2 has
-// no fused multiply-add); four lanes, two SSE2 registers, everywhere else.
+// Sixteen lanes, two AVX-512 registers, where the processor has AVX-512; eight lanes, two
+// AVX registers, where it has AVX2; four lanes, two SSE2 registers, everywhere else. The
+// same bits on each: the project compiles with -ffp-contract=off, so the multiply-adds
+// AVX-512 brings are never fused.
 #if defined(__x86_64__) && defined(__GNUC__)
-[[gnu::target("avx2")]] void solveAvx2Lanes(const DriveTrainLane* lanes, int count, double h, DriveResult* results) {
-  solveLanes<4>(lanes, count, h, results);
+[[gnu::target("avx512f,avx512dq")]] void solveAvx512Lanes(const DriveTrainLane* lanes, int count, double h,
+                                                          DriveResult* results) {
+  solveLanes<8>(lanes, count, h, results);
 }
-bool hasFourLanes() {
+[[gnu::target("avx2")]] void solveAvx2Lanes(const DriveTrainLane* lanes, int count, double h, DriveResult* results) {
+  for (int first = 0; first < count; first += 8) {
+    solveLanes<4>(lanes + first, std::min(8, count - first), h, results + first);
+  }
+}
+LaneWidth supportedLanes() {
   __builtin_cpu_init();  // in case this runs before main, from a static constructor
-  return __builtin_cpu_supports("avx2");
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq")) return LaneWidth::kEight;
+  return __builtin_cpu_supports("avx2") ? LaneWidth::kFour : LaneWidth::kTwo;
 }
 #else
+void solveAvx512Lanes(const DriveTrainLane*, int, double, DriveResult*) {}
 void solveAvx2Lanes(const DriveTrainLane*, int, double, DriveResult*) {}
-bool hasFourLanes() { return false; }
+LaneWidth supportedLanes() { return LaneWidth::kTwo; }
 #endif
 
 }  // namespace
@@ -275,13 +290,18 @@ DriveResult solveDriveTrain(const DriveTrainParams& params, double cosHeading, d
 }
 
 LaneWidth widestLanes() {
-  static const LaneWidth widest = hasFourLanes() ? LaneWidth::kFour : LaneWidth::kTwo;
+  static const LaneWidth widest = supportedLanes();
   return widest;
 }
 
 void solveDriveTrains(const DriveTrainLane* lanes, int count, double physicsStep, DriveResult* results,
                       LaneWidth width) {
-  if (width == LaneWidth::kFour && widestLanes() == LaneWidth::kFour && count > 0) {
+  if (count <= 0) return;
+  const LaneWidth widest = widestLanes();
+  if (width == LaneWidth::kEight && widest == LaneWidth::kEight) {
+    return solveAvx512Lanes(lanes, count, physicsStep, results);
+  }
+  if (width != LaneWidth::kTwo && widest != LaneWidth::kTwo) {
     return solveAvx2Lanes(lanes, count, physicsStep, results);
   }
   for (int first = 0; first < count; first += 4) {

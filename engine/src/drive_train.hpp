@@ -75,12 +75,13 @@ struct DriveTrainLane {
 };
 
 /// Robots solved together by solveDriveTrains.
-inline constexpr int kDriveTrainLanes = 8;
+inline constexpr int kDriveTrainLanes = 16;
 
-/// How many robots one vector instruction serves: four with AVX2, two with SSE2 (every
-/// x86-64); a batch fills two registers of either. Both give the same bits; the widest
-/// the processor has is the default.
-enum class LaneWidth { kTwo, kFour };
+/// How many robots one vector instruction serves: eight with AVX-512, four with AVX2, two
+/// with SSE2 (every x86-64); a batch fills two registers of one, as often as it takes. All
+/// give the same bits; the widest the processor has is the default, and a narrower one
+/// is used where it is asked for but the processor has not the wider.
+enum class LaneWidth { kTwo, kFour, kEight };
 LaneWidth widestLanes();
 
 /// solveDriveTrain for `count` (<= kDriveTrainLanes) robots at once, with the same

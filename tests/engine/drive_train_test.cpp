@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 using namespace formsim::engine;
 
@@ -297,9 +298,15 @@ void expectBatchMatchesEachAlone(bool oneFloor) {
   drive[2].locked = {true, false};
   drive[6].locked = {false, true};
   drive[3].gain = {0.5, 1.0};
+  drive[9].gain = {1.0, 0.3};
+  drive[11].locked = {true, true};
   velocity[3].linear = Vec2(0.1, 0.35);  // sliding sideways
+  velocity[13].angular = 2.0;
   velocity[1].angular = 0.8;
   velocity[5].angular = -1.5;
+  std::vector<int> otherCounts;
+  std::vector<std::array<DriveResult, kDriveTrainLanes>> otherResults;
+  std::vector<std::array<std::array<WheelState, 2>, kDriveTrainLanes>> otherSpins;
   for (int step = 0; step < 200; ++step) {
     std::array<DriveTrainLane, kDriveTrainLanes> lanes;
     std::array<DriveResult, kDriveTrainLanes> together;
@@ -307,19 +314,36 @@ void expectBatchMatchesEachAlone(bool oneFloor) {
     for (int l = 0; l < kDriveTrainLanes; ++l) {
       lanes[l] = {params[l], std::cos(heading + l), std::sin(heading + l), velocity[l], &batched[l], &drive[l]};
     }
-    // The vector path this processor takes (four lanes with AVX2), and the two-lane one
-    // every x86-64 has, each against the robot solved alone.
-    std::array<DriveResult, kDriveTrainLanes> paired;
-    std::array<std::array<WheelState, 2>, kDriveTrainLanes> pairedWheels = batched;
-    std::array<DriveTrainLane, kDriveTrainLanes> pairedLanes = lanes;
-    for (int l = 0; l < kDriveTrainLanes; ++l) pairedLanes[l].wheels = &pairedWheels[l];
-    solveDriveTrains(pairedLanes.data(), kDriveTrainLanes, kH, paired.data(), LaneWidth::kTwo);
-    solveDriveTrains(lanes.data(), kDriveTrainLanes, kH, together.data());
-    for (int l = 0; l < kDriveTrainLanes; ++l) {
-      ASSERT_EQ(paired[l].linearImpulse, together[l].linearImpulse) << step << " " << l;
-      ASSERT_EQ(paired[l].angularImpulse, together[l].angularImpulse) << step << " " << l;
-      ASSERT_EQ(pairedWheels[l][0].spin, batched[l][0].spin) << step << " " << l;
+    // The vector path this processor takes (eight lanes with AVX-512, four with AVX2),
+    // and each narrower one down to the two lanes every x86-64 has, against it; then each
+    // robot solved alone against it.
+    // A batch short of full (as a team's last) takes the same paths with lanes unused.
+    constexpr int kShort = kDriveTrainLanes - 5;
+    for (const LaneWidth width : {LaneWidth::kTwo, LaneWidth::kFour, LaneWidth::kEight}) {
+      for (const int count : {kDriveTrainLanes, kShort}) {
+        if (width == LaneWidth::kEight && count == kDriveTrainLanes) continue;  // the default, below
+        std::array<DriveResult, kDriveTrainLanes> other;
+        std::array<std::array<WheelState, 2>, kDriveTrainLanes> otherWheels = batched;
+        std::array<DriveTrainLane, kDriveTrainLanes> otherLanes = lanes;
+        for (int l = 0; l < kDriveTrainLanes; ++l) otherLanes[l].wheels = &otherWheels[l];
+        solveDriveTrains(otherLanes.data(), count, kH, other.data(), width);
+        otherCounts.push_back(count);
+        otherResults.push_back(other);
+        otherSpins.push_back(otherWheels);
+      }
     }
+    solveDriveTrains(lanes.data(), kDriveTrainLanes, kH, together.data());
+    for (std::size_t w = 0; w < otherResults.size(); ++w) {
+      for (int l = 0; l < otherCounts[w]; ++l) {
+        ASSERT_EQ(otherResults[w][l].linearImpulse, together[l].linearImpulse) << step << " " << l << " width " << w;
+        ASSERT_EQ(otherResults[w][l].angularImpulse, together[l].angularImpulse) << step << " " << l << " width " << w;
+        ASSERT_EQ(otherSpins[w][l][0].spin, batched[l][0].spin) << step << " " << l << " width " << w;
+        ASSERT_EQ(otherSpins[w][l][1].servoTarget, batched[l][1].servoTarget) << step << " " << l << " width " << w;
+      }
+    }
+    otherCounts.clear();
+    otherResults.clear();
+    otherSpins.clear();
     for (int l = 0; l < kDriveTrainLanes; ++l) {
       const DriveResult one =
           solveDriveTrain(*params[l], std::cos(heading + l), std::sin(heading + l), velocity[l], alone[l], drive[l], kH);
@@ -345,7 +369,10 @@ void expectBatchMatchesEachAlone(bool oneFloor) {
 }  // namespace
 
 TEST(DriveTrain, BatchedSolveGivesEachRobotItsOwnSolveBitForBit) {
-  std::printf("vector path here: %s\n", widestLanes() == LaneWidth::kFour ? "four lanes (AVX2)" : "two lanes");
+  const LaneWidth widest = widestLanes();
+  std::printf("vector path here: %s\n", widest == LaneWidth::kEight  ? "eight lanes (AVX-512)"
+                                         : widest == LaneWidth::kFour ? "four lanes (AVX2)"
+                                                                      : "two lanes");
   expectBatchMatchesEachAlone(false);
   expectBatchMatchesEachAlone(true);
 }

@@ -69,6 +69,7 @@ Simulation::Simulation(SimulationDef def) : state_(std::make_unique<State>(std::
                           calibrationErrors(s.def, i));
     r.motor = MotorModel(s.def.execution.motors);
     r.sensedPose = def.startPose;
+    r.sensedAxis = headingAxis(r.sensedPose.z());
     r.xi = wrapState(def.initialEstimate);
     r.role = def.role;
     r.noise = Random::stream(s.def.seed, StreamPurpose::kSensorNoise, static_cast<std::uint64_t>(i));
@@ -179,6 +180,7 @@ void Simulation::State::senseRobot(std::size_t i, double sinceStep) {
   }
   if (def.pose == PoseSource::kTruth) {
     r.sensedPose = axlePoseOf(chassis[i], def.robots[i].type.axleOffset);
+    r.sensedAxis = headingAxis(r.sensedPose.z());
     return;
   }
   // Sensor faults act here, between the encoders and the controller.
@@ -190,6 +192,7 @@ void Simulation::State::senseRobot(std::size_t i, double sinceStep) {
                             r.noise.normal() * seam.odometryNoise.z());
   }
   r.sensedPose = pose;
+  r.sensedAxis = headingAxis(pose.z());
 }
 
 Simulation::State::RecordFrame Simulation::State::sampleRobotByRobot() {
@@ -289,7 +292,7 @@ void Simulation::State::controlRobot(std::size_t i) {
     if (inboxes[e].fresh) neighbourErrors.push_back({inboxes[e].message.trackingError, in[e].weight});
   }
   const double d = robotDef.type.handOffset;
-  const Vec2 axis = headingAxis(r.sensedPose.z());
+  const Vec2& axis = r.sensedAxis;
   const ControlOutput out = formationControl(r.xi, r.xidot, robotDef.offset, handPoint(r.sensedPose.head<2>(), axis, d),
                                              robotDef.alpha, neighbourErrors);
   r.error = out.error;

@@ -110,7 +110,7 @@ void Simulation::State::recordRobot(std::size_t i, const RecordFrame& frame) {
   rec.handPoint = handPoint(rec.pose.head<2>(), axis, d);
   proximity.place(i, rec, axis);
   rec.odometryPose = r.sensedPose;
-  rec.odometryHandPoint = handPoint(r.sensedPose, d);
+  rec.odometryHandPoint = handPoint(r.sensedPose.head<2>(), r.sensedAxis, d);
   rec.estimate = onRobotClocks ? estimateAtRecord(i) : r.xi;
   rec.estimateRate = r.xidot;
   rec.trueDesiredPoint = reference.xi.head<2>() + frame.referenceRotation * robotDef.offset;

@@ -47,6 +47,7 @@ struct RobotRuntime {
   MotorModel motor;  // read every physics step when motors are modelled (robot clocks)
   Odometry odometry;
   Eigen::Vector3d sensedPose{0.0, 0.0, 0.0};  // what the controller believes
+  Vec2 sensedAxis{1.0, 0.0};                   // headingAxis(sensedPose.z()), for control and record
   Eigen::Vector3d accumulatedDrift{0.0, 0.0, 0.0};
   FormationState xi = FormationState::Zero();     // xi_i[k]
   FormationState xidot = FormationState::Zero();  // xidot_i[k], once estimated

@@ -14,7 +14,7 @@ std::array<Vec2, 4> corners(const OrientedBox& b) {
   return {b.centre + u + v, b.centre + u - v, b.centre - u - v, b.centre - u + v};
 }
 
-// Half the box's extent along a unit direction.
+// Half the box's extent along a direction, times the direction's length.
 double radiusAlong(const OrientedBox& b, const Vec2& direction) {
   return b.half.x() * std::abs(b.axis.dot(direction)) + b.half.y() * std::abs(perpendicular(b.axis).dot(direction));
 }
@@ -59,8 +59,9 @@ double separationAlongCentres(const OrientedBox& a, const OrientedBox& b) {
   const Vec2 gap = b.centre - a.centre;
   const double distance = gap.norm();
   if (distance == 0.0) return -std::numeric_limits<double>::infinity();
-  const Vec2 direction = gap / distance;
-  return distance - radiusAlong(a, direction) - radiusAlong(b, direction);
+  // A box's extent along a direction is linear in it: measured along the gap itself and
+  // divided once by its length (a bound, so a rounding either way is of no account).
+  return distance - (radiusAlong(a, gap) + radiusAlong(b, gap)) / distance;
 }
 
 SignedDistance signedDistance(const Vec2& p, const OrientedBox& box) {

@@ -42,12 +42,20 @@ if(FORMSIM_QUIET_BOX2D_TIMERS)
   target_compile_definitions(formsim_engine PRIVATE FORMSIM_QUIET_BOX2D_TIMERS=1)
 endif()
 add_library(formsim::engine ALIAS formsim_engine)
-set_target_properties(formsim_engine PROPERTIES EXPORT_NAME engine POSITION_INDEPENDENT_CODE ON)
+set_target_properties(formsim_engine PROPERTIES EXPORT_NAME engine POSITION_INDEPENDENT_CODE ON
+  # With CMAKE_UNITY_BUILD, the whole engine as one source: its small functions (hand
+  # point, wheel speeds, the estimator and controller equations) inline into the robot
+  # loops that call them.
+  UNITY_BUILD_BATCH_SIZE 0)
 target_include_directories(formsim_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Box2D is the engine's own business: no public header names a Box2D type.
 target_link_libraries(formsim_engine PUBLIC Eigen3::Eigen PRIVATE box2d::box2d TBB::tbb)
+# Position-independent (the Python module links it), but no function of the engine is
+# ever replaced from outside: GCC may then inline its small functions across the files
+# a unity build puts together, as it does without -fPIC.
+target_compile_options(formsim_engine PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 
 # The engine's private headers (drive train, physics world, communication, estimator and
 # controller equations), for the tests and benchmarks in this tree only, as MuJoCo's tests

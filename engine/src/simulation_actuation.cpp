@@ -76,7 +76,7 @@ void Simulation::State::prefetchBatch(std::size_t batch, bool viaCopies) const {
   // state: ask for the bodies (pose and velocity, their first two lines) of a batch a
   // little ahead while this one is solved, and for the runtime state (wheels, set points,
   // slip) further ahead. The bodies' copy is read in order, which the processor foresees.
-  constexpr std::size_t kBodiesAhead = 2, kStateAhead = 4;
+  constexpr std::size_t kBodiesAhead = 1, kStateAhead = 2;
   const std::size_t n = robots.size(), lanes = kDriveTrainLanes;
   const std::size_t bodies = (batch + kBodiesAhead) * lanes, states = (batch + kStateAhead) * lanes;
   for (std::size_t i = bodies; !viaCopies && i < std::min(n, bodies + lanes); ++i) prefetchBody(i);

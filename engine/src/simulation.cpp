@@ -86,6 +86,8 @@ Simulation::Simulation(SimulationDef def) : state_(std::make_unique<State>(std::
   s.communication = CommunicationLayer(s.def.estimationGraph, s.def.controlGraph, initial, s.def.messageHistory);
   s.outboxes.resize(static_cast<std::size_t>(n));
   s.isolatedNow.assign(static_cast<std::size_t>(n), 0);
+  s.leaders.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) s.leaders[static_cast<std::size_t>(i)] = s.robots[i].role == Role::kLeader;
   s.reportedIsolated.assign(static_cast<std::size_t>(n), 0);
 
   // The formation error is a mean over robot pairs; past maxFormationPairs it is the mean
@@ -235,7 +237,7 @@ void Simulation::State::estimateRobot(std::size_t i, const ReferenceSample& robo
   for (std::size_t e = 0; e < inboxes.size(); ++e) {
     if (!inboxes[e].fresh) continue;
     neighbourEstimates.push_back(
-        {inboxes[e].message.xi, inboxes[e].message.xidot, robots[in[e].from].role == Role::kLeader});
+        {inboxes[e].message.xi, inboxes[e].message.xidot, leaders[static_cast<std::size_t>(in[e].from)] != 0});
   }
   const EstimatorRate rate =
       estimatorRate(r.role, r.xi, r.xidot, neighbourEstimates, robotReference, def.gamma, def.isolated);
@@ -371,6 +373,7 @@ void Simulation::setRole(int robotIndex, Role role) {
   if (role == Role::kLeader && r.role != Role::kLeader) r.becameLeader = true;
   if (role != Role::kLeader) r.becameLeader = false;
   r.role = role;
+  state_->leaders[static_cast<std::size_t>(robotIndex)] = role == Role::kLeader;
   state_->seams.topologyChanged = true;
 }
 

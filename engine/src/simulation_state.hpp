@@ -132,6 +132,9 @@ struct Simulation::State {
   // Each follower's estimator found no neighbour (eq. 3 cannot run), written by its own
   // estimator; here and not in RobotRuntime, since reportIsolation reads every robot's.
   std::vector<char> isolatedNow;
+  // Per robot, whether it is a leader (robots[i].role == kLeader), for its neighbours'
+  // estimators: a byte a neighbour, not a line of the neighbour's runtime state each.
+  std::vector<char> leaders;
   std::vector<char> reportedIsolated;  // isolation as last reported in an event
   std::vector<char> checkedRobots;     // robots whose record must be finite this sample
   std::optional<SimulationFailure> failure;

@@ -51,7 +51,8 @@ def build_type(build):
         v = re.search(r'set\(CMAKE_CXX_COMPILER_VERSION "([\d.]+)"\)', found.read_text())
         if m and v:
             compiler = f"{m.group(1)} {v.group(1)}"
-    return f"{kind}" + (f" (`{flags}`)" if flags else "") + f", {compiler}"
+    unity = ", unity build (the engine as one source)" if values.get("CMAKE_UNITY_BUILD", "").upper() in ("ON", "1", "TRUE") else ""
+    return f"{kind}" + (f" (`{flags}`)" if flags else "") + f"{unity}, {compiler}"
 
 
 def num(text, digits):

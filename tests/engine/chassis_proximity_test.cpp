@@ -47,31 +47,24 @@ double bruteNearest(const std::vector<RobotDef>& robots, const SampleRecord& rec
   return best;
 }
 
-void expectSearchMatchesEveryPair(double spacing, int threads) {
-  SCOPED_TRACE("spacing " + std::to_string(spacing) + " m, " + std::to_string(threads) + " threads");
-  const int n = 300;
-  const std::vector<RobotDef> robots = twoTypes(n);
-  ChassisProximity proximity(robots);
-  RobotParallel parallel(threads);
-  SampleRecord record;
-  record.robots.resize(n);
-  Random random = Random::stream(7, StreamPurpose::kSensorNoise, 0);
-  std::vector<Eigen::Vector3d> poses(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    poses[i] = {spacing * (i % 20) + random.uniform(-0.2, 0.2) * spacing, spacing * (i / 20), random.uniform(-kPi, kPi)};
+// A team of two chassis types whose poses a test moves sample by sample; measure() then
+// checks every robot's nearest and the team's minimum against every pair.
+struct Team {
+  Team(int size, int threads, std::uint64_t seed)
+      : n(size), robots(twoTypes(size)), proximity(robots), parallel(threads),
+        random(Random::stream(seed, StreamPurpose::kSensorNoise, 0)), poses(static_cast<std::size_t>(size)) {
+    record.robots.resize(static_cast<std::size_t>(size));
   }
-  for (int sample = 0; sample < 12; ++sample) {
-    for (int i = 0; i < n; ++i) {
-      RobotRecord& rec = record.robots[i];
-      // Each chassis drifts and turns, so that some robots' nearest changes; a few leave
-      // the world for a while.
-      poses[i] += Eigen::Vector3d(random.uniform(-0.3, 0.3) * spacing, random.uniform(-0.3, 0.3) * spacing,
-                                  random.uniform(-0.5, 0.5));
-      poses[i].z() = wrapAngle(poses[i].z());
-      rec.pose = poses[i];
-      rec.present = !(i % 17 == 0 && sample % 4 == 1);
-      proximity.place(static_cast<std::size_t>(i), rec, headingAxis(rec.pose.z()));
-    }
+
+  // Robot i at poses[i], in the world or not.
+  void place(int i, bool present) {
+    RobotRecord& rec = record.robots[i];
+    rec.pose = poses[i];
+    rec.present = present;
+    proximity.place(static_cast<std::size_t>(i), rec, headingAxis(rec.pose.z()));
+  }
+
+  void measureAndCheck(int sample) {
     proximity.measure(record, parallel);
     proximity.publish(record, parallel);
     double team = std::numeric_limits<double>::infinity();
@@ -82,10 +75,38 @@ void expectSearchMatchesEveryPair(double spacing, int threads) {
         continue;
       }
       const double expected = bruteNearest(robots, record, static_cast<std::size_t>(i));
-      EXPECT_EQ(rec.nearestChassis, expected) << "robot " << i << " at sample " << sample;
+      ASSERT_EQ(rec.nearestChassis, expected) << "robot " << i << " at sample " << sample;
       team = std::min(team, expected);
     }
     EXPECT_EQ(record.team.minChassisDistance, team) << "sample " << sample;
+  }
+
+  const int n;
+  const std::vector<RobotDef> robots;
+  ChassisProximity proximity;
+  RobotParallel parallel;
+  SampleRecord record;
+  Random random;
+  std::vector<Eigen::Vector3d> poses;
+};
+
+void expectSearchMatchesEveryPair(double spacing, int threads) {
+  SCOPED_TRACE("spacing " + std::to_string(spacing) + " m, " + std::to_string(threads) + " threads");
+  Team team(300, threads, 7);
+  for (int i = 0; i < team.n; ++i) {
+    team.poses[i] = {spacing * (i % 20) + team.random.uniform(-0.2, 0.2) * spacing, spacing * (i / 20),
+                     team.random.uniform(-kPi, kPi)};
+  }
+  for (int sample = 0; sample < 12; ++sample) {
+    for (int i = 0; i < team.n; ++i) {
+      // Each chassis drifts and turns, so that some robots' nearest changes; a few leave
+      // the world for a while.
+      team.poses[i] += Eigen::Vector3d(team.random.uniform(-0.3, 0.3) * spacing,
+                                       team.random.uniform(-0.3, 0.3) * spacing, team.random.uniform(-0.5, 0.5));
+      team.poses[i].z() = wrapAngle(team.poses[i].z());
+      team.place(i, !(i % 17 == 0 && sample % 4 == 1));
+    }
+    team.measureAndCheck(sample);
   }
 }
 
@@ -102,45 +123,24 @@ TEST(ChassisProximity, TheSearchFindsTheNearestOfEveryPairBitForBit) {
 // one jumps next to another.
 void expectKeptMatchEveryPair(double spacing, int threads) {
   SCOPED_TRACE("spacing " + std::to_string(spacing) + " m, " + std::to_string(threads) + " threads");
-  const int n = 200;
-  const std::vector<RobotDef> robots = twoTypes(n);
-  ChassisProximity proximity(robots);
-  RobotParallel parallel(threads);
-  SampleRecord record;
-  record.robots.resize(n);
-  Random random = Random::stream(11, StreamPurpose::kSensorNoise, 0);
-  std::vector<Eigen::Vector3d> poses(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) poses[i] = {spacing * (i % 20), spacing * (i / 20), 0.1 * (i % 7)};
-  const int samples = 120;
+  Team team(200, threads, 11);
+  const int n = team.n;
+  for (int i = 0; i < n; ++i) team.poses[i] = {spacing * (i % 20), spacing * (i / 20), 0.1 * (i % 7)};
   int served = 0, searched = 0;
-  for (int sample = 0; sample < samples; ++sample) {
+  for (int sample = 0; sample < 120; ++sample) {
     for (int i = 0; i < n; ++i) {
-      RobotRecord& rec = record.robots[i];
-      poses[i] += Eigen::Vector3d(0.01 + random.uniform(-0.002, 0.002), random.uniform(-0.002, 0.002),
-                                  random.uniform(-0.02, 0.02));
-      if (i == 21) poses[i].y() += 0.004 * spacing;  // creeps up on the row above
-      rec.pose = poses[i];
-      rec.present = !(i == 45 && sample >= 30 && sample < 50);
-      proximity.place(static_cast<std::size_t>(i), rec, headingAxis(rec.pose.z()));
+      team.poses[i] += Eigen::Vector3d(0.01 + team.random.uniform(-0.002, 0.002), team.random.uniform(-0.002, 0.002),
+                                       team.random.uniform(-0.02, 0.02));
+      if (i == 21) team.poses[i].y() += 0.004 * spacing;  // creeps up on the row above
+      team.place(i, !(i == 45 && sample >= 30 && sample < 50));
     }
     if (sample == 80) {  // robot 130 is carried right beside robot 64
-      poses[130] = poses[64] + Eigen::Vector3d(0.0, 0.45, 0.0);
-      record.robots[130].pose = poses[130];
-      proximity.place(130, record.robots[130], headingAxis(poses[130].z()));
+      team.poses[130] = team.poses[64] + Eigen::Vector3d(0.0, 0.45, 0.0);
+      team.place(130, true);
     }
-    proximity.measure(record, parallel);
-    proximity.publish(record, parallel);
-    searched += proximity.searchedLastMeasure();
-    served += n - proximity.searchedLastMeasure() - (record.robots[45].present ? 0 : 1);
-    double team = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < n; ++i) {
-      const RobotRecord& rec = record.robots[i];
-      if (!rec.present) continue;
-      const double expected = bruteNearest(robots, record, static_cast<std::size_t>(i));
-      ASSERT_EQ(rec.nearestChassis, expected) << "robot " << i << " at sample " << sample;
-      team = std::min(team, expected);
-    }
-    EXPECT_EQ(record.team.minChassisDistance, team) << "sample " << sample;
+    team.measureAndCheck(sample);
+    searched += team.proximity.searchedLastMeasure();
+    served += n - team.proximity.searchedLastMeasure() - (team.record.robots[45].present ? 0 : 1);
   }
   // Both ways were taken, the kept chassis far more often.
   EXPECT_GT(searched, n);

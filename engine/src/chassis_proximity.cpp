@@ -8,11 +8,6 @@ namespace formsim::engine {
 
 namespace {
 constexpr double kBoundMargin = 1e-6;  // m, far above the rounding of a bound in metres
-
-// The smaller bound first; between equal bounds, the lower robot index.
-bool closer(const ChassisProximity::Candidate& a, const ChassisProximity::Candidate& b) {
-  return a.bound < b.bound || (!(b.bound < a.bound) && a.robot < b.robot);
-}
 }  // namespace
 
 ChassisProximity::ChassisProximity(const std::vector<RobotDef>& robots) {
@@ -107,7 +102,11 @@ ChassisProximity::Nearest ChassisProximity::search(std::size_t i, Kept& kept) co
         }
       },
       [&](double ringBound) {
-        // The closest bound first, then the rest in the order found.
+        // The closest bound first (between equal bounds, the lower robot index), then the
+        // rest in the order found.
+        const auto closer = [](const Candidate& a, const Candidate& b) {
+          return a.bound < b.bound || (!(b.bound < a.bound) && a.robot < b.robot);
+        };
         std::iter_swap(waiting, std::min_element(waiting, waiting + count, closer));
         for (int k = 0; k < count; ++k) measure(waiting[k].bound, waiting[k].robot);
         count = 0;

@@ -47,13 +47,12 @@ class ChassisProximity {
     return static_cast<int>(std::count(searching_.begin(), searching_.end(), 1));
   }
 
- /// A chassis a search has met: a lower bound on its distance (m), and the robot.
+ private:
+  /// A chassis a search has met: a lower bound on its distance (m), and the robot.
   struct Candidate {
     double bound;
     int robot;
   };
-
- private:
   struct Nearest {
     double distance;  // m, box to box
     int index;        // the robot, -1 for none
@@ -78,7 +77,7 @@ class ChassisProximity {
   /// Adds to motion_ how far any point of any chassis moved since the last measure(); a
   /// chassis that came into the world makes every robot search again.
   void accountMotion();
-  /// Fills `kept` from a search's result and the chassis it noted near (robot, bound).
+  /// Fills `kept` from a search's result and the `count` chassis it noted near.
   void keep(Kept& kept, const Nearest& best, const Candidate* noted, int count) const;
 
   std::vector<double> length_, width_, axleOffset_, reach_;  // per robot; reach = circumradius

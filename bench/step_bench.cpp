@@ -21,8 +21,11 @@ namespace {
 
 using namespace formsim;
 
-// Bare Box2D: the same chassis bodies, pushed by a constant impulse each step (as a
-// driving robot is), no controller, no tyres.
+// Bare Box2D: the same chassis bodies, held at the speed the team drives by one impulse a
+// step each (as a driving robot's tyres push it), no controller, no tyres. A constant push
+// instead would speed the bodies up without end: past a few metres a second every body
+// leaves its broad-phase box every step, and the step's cost would grow with how long the
+// benchmark ran (from 451 to 647 us for 1,000 robots between 0.1 and 6 s of it).
 void bareBox2D(benchmark::State& state, bool stockTimers) {
   engine::PhysicsWorld::setBox2DProfiling(stockTimers);
   const int n = static_cast<int>(state.range(0));
@@ -31,11 +34,12 @@ void bareBox2D(benchmark::State& state, bool stockTimers) {
   std::vector<b2Body*> bodies;
   for (const engine::RobotDef& r : def.robots) bodies.push_back(world.addRobot(r.type, r.startPose));
   const double h = def.physicsStep;
+  const b2Vec2 cruise(static_cast<float>(def.trajectory.speed), 0.0f);  // the reference's velocity
   for (auto _ : state) {
     for (int s = 0; s < def.stepsPerSample; ++s) {
       for (b2Body* body : bodies) {
-        body->ApplyLinearImpulseToCenter(b2Vec2(0.0005f, 0.0f), true);
-        body->ApplyAngularImpulse(0.00001f, true);
+        body->ApplyLinearImpulseToCenter(body->GetMass() * (cruise - body->GetLinearVelocity()), true);
+        body->ApplyAngularImpulse(-body->GetInertia() * body->GetAngularVelocity(), true);
       }
       world.step(h);
     }

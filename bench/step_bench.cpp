@@ -23,9 +23,11 @@ using namespace formsim;
 
 // Bare Box2D: the same chassis bodies, held at the speed the team drives by one impulse a
 // step each (as a driving robot's tyres push it), no controller, no tyres. A constant push
-// instead would speed the bodies up without end: past a few metres a second every body
-// leaves its broad-phase box every step, and the step's cost would grow with how long the
-// benchmark ran (from 451 to 647 us for 1,000 robots between 0.1 and 6 s of it).
+// instead sped them up and spun them faster without end: the faster they went the more
+// often each left its broad-phase box, the larger their angles the slower their sines, and
+// the step's cost grew with how long the benchmark ran (from 451 to 647 us for 1,000
+// robots between 0.1 and 6 s of it; in a 6 s run, Box2D's tree re-insertions took 12 % of
+// it against 3 % now, and sines of angles 13 % against 2 %).
 void bareBox2D(benchmark::State& state, bool stockTimers) {
   engine::PhysicsWorld::setBox2DProfiling(stockTimers);
   const int n = static_cast<int>(state.range(0));

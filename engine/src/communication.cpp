@@ -5,9 +5,22 @@
 
 namespace formsim::engine {
 
-CommunicationLayer::LinkTable CommunicationLayer::makeTable(const Digraph& graph,
-                                                            const std::vector<RobotMessage>& initial) {
-  LinkTable table;
+namespace {
+
+// Robot i's inboxes in a link table, const or not as the table is.
+template <typename Table>
+auto inboxesOf(Table& table, int robot) {
+  const auto first = static_cast<std::size_t>(table.begin[static_cast<std::size_t>(robot)]);
+  const auto last = static_cast<std::size_t>(table.begin[static_cast<std::size_t>(robot) + 1]);
+  return std::span(table.inbox).subspan(first, last - first);
+}
+
+}  // namespace
+
+template <typename Message>
+CommunicationLayer::LinkTable<Message> CommunicationLayer::makeTable(const Digraph& graph,
+                                                                     const std::vector<RobotMessage>& initial) {
+  LinkTable<Message> table;
   const int n = graph.nodeCount();
   table.begin.reserve(static_cast<std::size_t>(n) + 1);
   for (int i = 0; i < n; ++i) {
@@ -15,7 +28,7 @@ CommunicationLayer::LinkTable CommunicationLayer::makeTable(const Digraph& graph
     for (const Edge& e : graph.inEdges(i)) {
       table.sender.push_back(e.from);
       // Before sample 0 every robot holds its neighbours' initial estimates, zero rate.
-      table.inbox.push_back(Inbox{initial[e.from], false});
+      table.inbox.push_back({Message::of(initial[e.from]), false});
     }
   }
   table.begin.push_back(static_cast<int>(table.sender.size()));
@@ -24,8 +37,8 @@ CommunicationLayer::LinkTable CommunicationLayer::makeTable(const Digraph& graph
 
 CommunicationLayer::CommunicationLayer(const Digraph& estimation, const Digraph& control,
                                        std::vector<RobotMessage> initial, int history)
-    : estimation_(makeTable(estimation, initial)),
-      control_(makeTable(control, initial)),
+    : estimation_(makeTable<EstimateMessage>(estimation, initial)),
+      control_(makeTable<ErrorMessage>(control, initial)),
       initial_(std::move(initial)),
       history_(static_cast<std::size_t>(history), initial_) {
   assert(history >= 1);
@@ -56,14 +69,15 @@ const RobotMessage& CommunicationLayer::sentMessage(int robot, std::int64_t stam
   return history_[static_cast<std::size_t>(stamp % static_cast<std::int64_t>(history_.size()))][robot];
 }
 
-void CommunicationLayer::deliverTable(std::int64_t sample, LinkTable& table, std::span<const LinkSeam> links,
+template <typename Message>
+void CommunicationLayer::deliverTable(std::int64_t sample, LinkTable<Message>& table, std::span<const LinkSeam> links,
                                       const Seams& seams, int receiver) {
   const std::int64_t oldestKept =
       std::max(firstKept_, lastSent_ - static_cast<std::int64_t>(history_.size()) + 1);
   const auto first = static_cast<std::size_t>(table.begin[static_cast<std::size_t>(receiver)]);
   const auto last = static_cast<std::size_t>(table.begin[static_cast<std::size_t>(receiver) + 1]);
   for (std::size_t e = first; e < last; ++e) {
-    Inbox& inbox = table.inbox[e];
+    InboxOf<Message>& inbox = table.inbox[e];
     inbox.fresh = false;
     const LinkSeam& link = links[e];
     const int sender = table.sender[e];
@@ -76,7 +90,7 @@ void CommunicationLayer::deliverTable(std::int64_t sample, LinkTable& table, std
     // Messages are not reordered: one older than what the link already gave is dropped,
     // unless the fault allows reordering.
     if (message.sentAt <= inbox.message.sentAt && !link.reorder && sample > 0) continue;
-    inbox.message = message;
+    inbox.message = Message::of(message);
     inbox.fresh = true;
   }
 }
@@ -90,28 +104,16 @@ void CommunicationLayer::deliverTo(int receiver, std::int64_t sample, const Seam
   deliverTable(sample, control_, seams.controlLinks, seams, receiver);
 }
 
-std::span<const Inbox> CommunicationLayer::estimationInboxes(int robot) const {
-  const auto begin = static_cast<std::size_t>(estimation_.begin[robot]);
-  const auto end = static_cast<std::size_t>(estimation_.begin[robot + 1]);
-  return std::span<const Inbox>(estimation_.inbox).subspan(begin, end - begin);
+std::span<const EstimationInbox> CommunicationLayer::estimationInboxes(int robot) const {
+  return inboxesOf(estimation_, robot);
 }
 
-std::span<const Inbox> CommunicationLayer::controlInboxes(int robot) const {
-  const auto begin = static_cast<std::size_t>(control_.begin[robot]);
-  const auto end = static_cast<std::size_t>(control_.begin[robot + 1]);
-  return std::span<const Inbox>(control_.inbox).subspan(begin, end - begin);
+std::span<const ControlInbox> CommunicationLayer::controlInboxes(int robot) const { return inboxesOf(control_, robot); }
+
+std::span<EstimationInbox> CommunicationLayer::arrivingEstimationInboxes(int robot) {
+  return inboxesOf(estimation_, robot);
 }
 
-std::span<Inbox> CommunicationLayer::arrivingEstimationInboxes(int robot) {
-  const auto begin = static_cast<std::size_t>(estimation_.begin[robot]);
-  const auto end = static_cast<std::size_t>(estimation_.begin[robot + 1]);
-  return std::span<Inbox>(estimation_.inbox).subspan(begin, end - begin);
-}
-
-std::span<Inbox> CommunicationLayer::arrivingControlInboxes(int robot) {
-  const auto begin = static_cast<std::size_t>(control_.begin[robot]);
-  const auto end = static_cast<std::size_t>(control_.begin[robot + 1]);
-  return std::span<Inbox>(control_.inbox).subspan(begin, end - begin);
-}
+std::span<ControlInbox> CommunicationLayer::arrivingControlInboxes(int robot) { return inboxesOf(control_, robot); }
 
 }  // namespace formsim::engine

@@ -21,11 +21,32 @@ struct RobotMessage {
   std::int64_t sentAt = -1;  ///< sample k-1 it was sent after; -1: the initial message
 };
 
-/// The last message a link delivered, and whether it arrived at this sample.
-struct Inbox {
-  RobotMessage message;
+/// What an estimation link delivers of a message: eq. 3 reads the sender's xi and xidot.
+struct EstimateMessage {
+  FormationState xi = FormationState::Zero();
+  FormationState xidot = FormationState::Zero();
+  std::int64_t sentAt = -1;
+  static EstimateMessage of(const RobotMessage& m) { return {m.xi, m.xidot, m.sentAt}; }
+};
+
+/// What a control link delivers of a message: eq. 4 reads the sender's tracking error.
+struct ErrorMessage {
+  Vec2 trackingError{0.0, 0.0};
+  std::int64_t sentAt = -1;
+  static ErrorMessage of(const RobotMessage& m) { return {m.trackingError, m.sentAt}; }
+};
+
+/// The last message a link delivered, and whether it arrived at this sample. Each graph's
+/// inboxes keep only the part of a message its receivers read (64 and 48 bytes, not 80
+/// each): every inbox is written each sample, and in a large team with many links they are
+/// a large part of the memory a sample passes through.
+template <typename Message>
+struct InboxOf {
+  Message message;
   bool fresh = false;
 };
+using EstimationInbox = InboxOf<EstimateMessage>;
+using ControlInbox = InboxOf<ErrorMessage>;
 
 class CommunicationLayer {
  public:
@@ -50,29 +71,32 @@ class CommunicationLayer {
   int history() const { return static_cast<int>(history_.size()); }
 
   /// Inboxes of robot i's in-edges, in Digraph::inEdges(i) order.
-  std::span<const Inbox> estimationInboxes(int robot) const;
-  std::span<const Inbox> controlInboxes(int robot) const;
+  std::span<const EstimationInbox> estimationInboxes(int robot) const;
+  std::span<const ControlInbox> controlInboxes(int robot) const;
   /// The same inboxes, for the asynchronous model's delivery (message_channel.hpp), which
   /// fills them at each receiver's own sample instead of deliver().
-  std::span<Inbox> arrivingEstimationInboxes(int robot);
-  std::span<Inbox> arrivingControlInboxes(int robot);
+  std::span<EstimationInbox> arrivingEstimationInboxes(int robot);
+  std::span<ControlInbox> arrivingControlInboxes(int robot);
   /// Index of robot i's first in-edge in the graph's edge list (and so in the seams).
   int estimationEdgeBegin(int robot) const { return estimation_.begin[robot]; }
   int controlEdgeBegin(int robot) const { return control_.begin[robot]; }
 
  private:
+  template <typename Message>
   struct LinkTable {
-    std::vector<int> begin;   // per robot, then one past the end
-    std::vector<int> sender;  // per edge
-    std::vector<Inbox> inbox; // per edge
+    std::vector<int> begin;                 // per robot, then one past the end
+    std::vector<int> sender;                // per edge
+    std::vector<InboxOf<Message>> inbox;    // per edge
   };
   const RobotMessage& sentMessage(int robot, std::int64_t stamp) const;
-  void deliverTable(std::int64_t sample, LinkTable& table, std::span<const LinkSeam> links,
+  template <typename Message>
+  void deliverTable(std::int64_t sample, LinkTable<Message>& table, std::span<const LinkSeam> links,
                     const Seams& seams, int receiver);
-  static LinkTable makeTable(const Digraph& graph, const std::vector<RobotMessage>& initial);
+  template <typename Message>
+  static LinkTable<Message> makeTable(const Digraph& graph, const std::vector<RobotMessage>& initial);
 
-  LinkTable estimation_;
-  LinkTable control_;
+  LinkTable<EstimateMessage> estimation_;
+  LinkTable<ErrorMessage> control_;
   std::vector<RobotMessage> initial_;
   std::vector<std::vector<RobotMessage>> history_;  // [stamp % history][robot]
   std::int64_t lastSent_ = -1;

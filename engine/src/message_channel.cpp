@@ -69,13 +69,14 @@ void MessageChannels::send(int sender, double t, const RobotMessage& message, co
   sendOn(control_, seams.controlLinks, sender, t, message);
 }
 
+template <typename Message>
 void MessageChannels::deliverOn(Graph& graph, std::span<const LinkSeam> seams, int receiver, double t,
-                                std::span<Inbox> inboxes) {
+                                std::span<InboxOf<Message>> inboxes) {
   const int first = graph.firstInLink[receiver];
   assert(static_cast<int>(inboxes.size()) == graph.firstInLink[receiver + 1] - first);
   for (std::size_t k = 0; k < inboxes.size(); ++k) {
     const int e = first + static_cast<int>(k);
-    Inbox& inbox = inboxes[k];
+    InboxOf<Message>& inbox = inboxes[k];
     inbox.fresh = false;
     Link& link = graph.links[e];
     auto& queue = link.queue;
@@ -90,7 +91,7 @@ void MessageChannels::deliverOn(Graph& graph, std::span<const LinkSeam> seams, i
     }
     if (!newest) continue;
     if (seams[e].up && (!link.delivered || newest->message.sentAt > inbox.message.sentAt || seams[e].reorder)) {
-      inbox.message = newest->message;
+      inbox.message = Message::of(newest->message);
       inbox.fresh = true;
       link.delivered = true;
     }

@@ -72,8 +72,9 @@ class MessageChannels {
   };
   static Graph makeGraph(const Digraph& graph, int kind, std::uint64_t seed);
   void sendOn(Graph& graph, std::span<const LinkSeam> seams, int sender, double t, const RobotMessage& message);
+  template <typename Message>
   static void deliverOn(Graph& graph, std::span<const LinkSeam> seams, int receiver, double t,
-                        std::span<Inbox> inboxes);
+                        std::span<InboxOf<Message>> inboxes);
 
   MessageDef def_;
   double period_ = 0.05;

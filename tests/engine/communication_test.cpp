@@ -73,7 +73,7 @@ TEST(Communication, SendThenDeliverGivesFreshMessages) {
   comm.deliver(0, net.seams);
   comm.send(0, outboxes(0));
   comm.deliver(1, net.seams);
-  const Inbox& in = comm.estimationInboxes(2)[0];  // 1 -> 2
+  const EstimationInbox& in = comm.estimationInboxes(2)[0];  // 1 -> 2
   EXPECT_TRUE(in.fresh);
   EXPECT_EQ(in.message.xi.x(), 1.0);
   EXPECT_EQ(in.message.sentAt, 0);
@@ -93,7 +93,7 @@ TEST(Communication, DownLostOrSilentGivesNoFreshMessage) {
   net.seams.estimationLinks[1].lostNow = true;  // 2 -> 1 loses this sample's message
   net.seams.robots[1].sends = false;            // 1 is silent: 1 -> 2 and 1 -> 0 (control)
   comm.deliver(1, net.seams);
-  for (const Inbox& in : comm.estimationInboxes(1)) EXPECT_FALSE(in.fresh);
+  for (const EstimationInbox& in : comm.estimationInboxes(1)) EXPECT_FALSE(in.fresh);
   EXPECT_FALSE(comm.estimationInboxes(2)[0].fresh);
   EXPECT_FALSE(comm.controlInboxes(0)[0].fresh);
   // The inbox still holds the last message it delivered (the initial one).
@@ -117,7 +117,7 @@ TEST(Communication, DelayTwoDeliversTheMessageSentTwoSamplesEarlier) {
   for (std::int64_t k = 1; k <= 8; ++k) {
     comm.send(k - 1, outboxes(k - 1));
     comm.deliver(k, net.seams);
-    const Inbox& in = comm.estimationInboxes(1)[0];
+    const EstimationInbox& in = comm.estimationInboxes(1)[0];
     if (k < 3) {
       EXPECT_FALSE(in.fresh) << k;  // nothing old enough yet
     } else {
@@ -154,7 +154,7 @@ TEST(Communication, NoReorderingUnlessAllowed) {
     net.seams.estimationLinks[0].reorder = reorder;
     comm.send(5, outboxes(5));
     comm.deliver(6, net.seams);
-    const Inbox& in = comm.estimationInboxes(1)[0];
+    const EstimationInbox& in = comm.estimationInboxes(1)[0];
     EXPECT_EQ(in.fresh, reorder);
     EXPECT_EQ(in.message.sentAt, reorder ? 2 : 4);
     // Shrinking back to 0 jumps to the newest message in either case.

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -159,6 +160,7 @@ int main(int argc, char** argv) {
               "x real time", "peak MB");
   for (const auto& [layout, spacing] : {std::pair{"sparse", 2.0}, std::pair{"crowded", 0.3}}) {
     if (!options.layout.empty() && options.layout != layout) continue;
+    std::map<long, double> nsOf;  // robots -> ns per robot-step, cases that ran to the end
     for (long n : {10L, 100L, 1000L, 10000L, 100000L}) {
       if (n < options.minRobots || n > options.maxRobots) continue;
       CaseResult r;
@@ -170,6 +172,11 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
       csv << layout << "," << n << "," << options.threads << "," << r.loadSeconds << "," << r.nsPerRobotStep << ","
           << realtime << "," << peakMb << "," << r.failed << "\n";
+      if (!r.failed) nsOf[n] = r.nsPerRobotStep;
+    }
+    if (nsOf.count(1000) && nsOf.count(100000)) {
+      std::printf("%8s growth of the cost per robot-step from 1,000 to 100,000 robots: %.2fx\n", layout,
+                  nsOf[100000] / nsOf[1000]);
     }
   }
   std::printf("CSV in %s\n", options.csv.c_str());

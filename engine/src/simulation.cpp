@@ -212,6 +212,7 @@ Simulation::State::RecordFrame Simulation::State::sampleRobotByRobot() {
     controlRobot(i);
     if (motorsModelled) robots[i].motor.command(t, robots[i].wheelDrive.setPoint);
     recordRobot(i, frame);
+    fillOutbox(i);  // xi_i[k+1], after the record of xi_i[k]
   });
   reportIsolation();
   return frame;
@@ -328,17 +329,20 @@ bool Simulation::State::stopIfNotFinite() {
 }
 
 void Simulation::State::broadcast() {
-  parallel.forEach(robots.size(), [this](std::size_t i) {
-    RobotRuntime& r = robots[i];
-    const RobotSeam& seam = seams.robots[i];
-    if (seam.present && seam.computes) r.xi = integrateEstimate(r.xi, r.xidot, period());
-    RobotMessage& m = outboxes[i];
-    // A byzantine robot's messages carry a wrong estimate; its own stays right.
-    m.xi = wrapState(r.xi + seam.sentEstimateError);
-    m.xidot = r.xidot;
-    m.trackingError = r.error;
-  });
+  // Without the safety layer each robot's pass through the sample has filled its outbox.
+  if (safety) parallel.forEach(robots.size(), [this](std::size_t i) { fillOutbox(i); });
   communication.send(sample, outboxes);
+}
+
+void Simulation::State::fillOutbox(std::size_t i) {
+  RobotRuntime& r = robots[i];
+  const RobotSeam& seam = seams.robots[i];
+  if (seam.present && seam.computes) r.xi = integrateEstimate(r.xi, r.xidot, period());
+  RobotMessage& m = outboxes[i];
+  // A byzantine robot's messages carry a wrong estimate; its own stays right.
+  m.xi = wrapState(r.xi + seam.sentEstimateError);
+  m.xidot = r.xidot;
+  m.trackingError = r.error;
 }
 
 const SimulationDef& Simulation::def() const { return state_->def; }

@@ -208,6 +208,8 @@ struct Simulation::State {
   void recordTeamFromRecord(const RecordFrame& frame);
   bool stopIfNotFinite();
   void broadcast();
+  /// xi_i[k+1] = xi_i[k] + T xidot_i[k], and robot i's message of it.
+  void fillOutbox(std::size_t i);
   void actuate();
   /// One batch of robots' drive trains; their bodies read and pushed directly, or through
   /// `chassis` and `impulses`.

@@ -201,8 +201,9 @@ Simulation::State::RecordFrame Simulation::State::sampleRobotByRobot() {
   // Without the safety layer (which senses every robot's pose before any robot's control),
   // no phase of a robot reads what a phase of another robot wrote in this sample: each
   // hears its neighbours through the messages already delivered. So each robot goes
-  // through sensing, estimation, control and its record in one pass, and its state is
-  // fetched from memory once rather than once a phase; the results are the same.
+  // through sensing, estimation, control, its record and its next message in one pass,
+  // and its state is fetched from memory once rather than once a phase; the results are
+  // the same.
   const double t = static_cast<double>(sample) * period();
   reference = referenceAt(t);
   const RecordFrame frame = beginRecord();

@@ -196,7 +196,7 @@ struct Simulation::State {
     bool settled = false;               // t is past the settle time: metrics count it
   };
   /// One lock-step sample's robot phases without the safety layer: sense, estimate,
-  /// control and record, robot by robot (simulation.cpp).
+  /// control, record and fill the outbox, robot by robot (simulation.cpp).
   RecordFrame sampleRobotByRobot();
   void recordSample();  // recordRobots, recordTeam, recordTeamFromRecord
   RecordFrame recordRobots();

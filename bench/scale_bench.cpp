@@ -4,7 +4,8 @@
 // TOML text (k-nearest graphs, as grid100) in a child process of its own, so that its peak
 // memory (getrusage of the child) is that case's alone. Per case: load time (parse, graphs,
 // Box2D bodies), ns per robot-step of the simulation step (median of repetitions), the
-// real-time factor that gives, and peak resident memory.
+// real-time factor that gives, and peak resident memory; then, per layout, how much the
+// cost per robot-step grows from 1,000 to 100,000 robots.
 // Run:  build/bench/formsim_scale_bench [--min-robots=N] [--max-robots=N] [--layout=sparse|crowded]
 //                                        [--repetitions=R] [--threads=T] [--csv=FILE]
 // (--min-robots, --max-robots and --layout pick cases, to profile one alone.)

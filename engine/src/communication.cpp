@@ -2,16 +2,23 @@
 
 #include <algorithm>
 #include <cassert>
+#include <utility>
 
 namespace formsim::engine {
 
 namespace {
 
+// Robot i's in-edges in a link table, [first, last), as indices into its per-edge arrays.
+template <typename Table>
+std::pair<std::size_t, std::size_t> edgesOf(const Table& table, int robot) {
+  return {static_cast<std::size_t>(table.begin[static_cast<std::size_t>(robot)]),
+          static_cast<std::size_t>(table.begin[static_cast<std::size_t>(robot) + 1])};
+}
+
 // Robot i's inboxes in a link table, const or not as the table is.
 template <typename Table>
 auto inboxesOf(Table& table, int robot) {
-  const auto first = static_cast<std::size_t>(table.begin[static_cast<std::size_t>(robot)]);
-  const auto last = static_cast<std::size_t>(table.begin[static_cast<std::size_t>(robot) + 1]);
+  const auto [first, last] = edgesOf(table, robot);
   return std::span(table.inbox).subspan(first, last - first);
 }
 
@@ -74,8 +81,7 @@ void CommunicationLayer::deliverTable(std::int64_t sample, LinkTable<Message>& t
                                       const Seams& seams, int receiver) {
   const std::int64_t oldestKept =
       std::max(firstKept_, lastSent_ - static_cast<std::int64_t>(history_.size()) + 1);
-  const auto first = static_cast<std::size_t>(table.begin[static_cast<std::size_t>(receiver)]);
-  const auto last = static_cast<std::size_t>(table.begin[static_cast<std::size_t>(receiver) + 1]);
+  const auto [first, last] = edgesOf(table, receiver);
   for (std::size_t e = first; e < last; ++e) {
     InboxOf<Message>& inbox = table.inbox[e];
     inbox.fresh = false;

@@ -149,7 +149,7 @@ bool Simulation::advance(SampleHook* hook) {
   // thread works them out while this one steps the physics (with one thread, first).
   s.parallel.alongside([&s, &frame] { s.recordTeamFromRecord(frame); },
                        [&s] {
-                         s.broadcast();  // xi_i[k+1] = xi_i[k] + T xidot_i[k]; send
+                         s.broadcast();  // send xi_i[k+1] = xi_i[k] + T xidot_i[k]
                          for (int i = 0; i < s.def.stepsPerSample; ++i) {
                            s.actuate();      // motors and tyres
                            s.stepPhysics();  // Box2D: contacts, integration; contact events

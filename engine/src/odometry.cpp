@@ -1,4 +1,5 @@
 #include <formsim/engine/angle.hpp>
+#include <formsim/engine/formation_state.hpp>
 #include "odometry.hpp"
 
 #include <cmath>
@@ -23,8 +24,9 @@ void Odometry::update(const std::array<double, 2>& wheelAngles) {
   const double distance = 0.5 * (left + right);
   const double turn = (right - left) / wheelBase_;
   const double midHeading = pose_.z() + 0.5 * turn;
-  pose_.x() += distance * std::cos(midHeading);
-  pose_.y() += distance * std::sin(midHeading);
+  const Vec2 along = headingAxis(midHeading);
+  pose_.x() += distance * along.x();
+  pose_.y() += distance * along.y();
   pose_.z() = wrapAngle(pose_.z() + turn);
 }
 

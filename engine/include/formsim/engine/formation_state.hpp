@@ -26,6 +26,17 @@ inline Vec2 perpendicular(const Vec2& v) { return {-v.y(), v.x()}; }
 
 /// (cos phi, sin phi): the unit vector along a heading. Worked out once per pose and
 /// passed on, since its cosine and sine are most of what a pose costs to use.
-inline Vec2 headingAxis(double heading) { return {std::cos(heading), std::sin(heading)}; }
+inline Vec2 headingAxis(double heading) {
+  double c = std::cos(heading), s = std::sin(heading);
+#if defined(__x86_64__) && defined(__GNUC__)
+  // GCC gets both from one sincos call, which stores them to memory. Read back as a pair,
+  // in one 16-byte load, they cannot be forwarded from the two 8-byte stores: the load
+  // waits until every older store has reached the cache, and on several threads some of
+  // those wait on lines another core holds (about a tenth of a two-thread step). Taking
+  // each into a register on its own reads them as they were stored; the values are the same.
+  asm("" : "+x"(c), "+x"(s));
+#endif
+  return {c, s};
+}
 
 }  // namespace formsim::engine

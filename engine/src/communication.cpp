@@ -52,12 +52,19 @@ CommunicationLayer::CommunicationLayer(const Digraph& estimation, const Digraph&
 }
 
 void CommunicationLayer::send(std::int64_t sample, std::span<const RobotMessage> outboxes) {
-  auto& slot = history_[static_cast<std::size_t>(sample % static_cast<std::int64_t>(history_.size()))];
   for (std::size_t i = 0; i < outboxes.size(); ++i) {
-    slot[i] = outboxes[i];
-    slot[i].sentAt = sample;
+    RobotMessage& m = outgoing(sample, static_cast<int>(i));
+    m = outboxes[i];
+    m.sentAt = sample;
   }
-  lastSent_ = sample;
+  sent(sample);
+}
+
+RobotMessage& CommunicationLayer::outgoing(std::int64_t sample, int robot) {
+  RobotMessage& m = history_[static_cast<std::size_t>(sample % static_cast<std::int64_t>(history_.size()))]
+                            [static_cast<std::size_t>(robot)];
+  m.sentAt = sample;
+  return m;
 }
 
 void CommunicationLayer::growHistory(int history) {

@@ -1,6 +1,6 @@
 #pragma once
-// The communication layer: each robot's outbox, a short history of sent messages for
-// delayed delivery, and each link's inbox. Delivery happens once per controller sample,
+// The communication layer: the messages robots send, kept for a short history for
+// delayed delivery (the newest row is the robots' outboxes), and each link's inbox. Delivery happens once per controller sample,
 // link by link, as the seams allow; the estimator and the controller only read inboxes.
 
 #include <formsim/engine/formation_state.hpp>
@@ -57,6 +57,11 @@ class CommunicationLayer {
 
   /// Stores every robot's message sent at the end of `sample`.
   void send(std::int64_t sample, std::span<const RobotMessage> outboxes);
+  /// Where robot `robot`'s message sent at the end of `sample` is kept, stamped, for the
+  /// robot to fill in place (robots fill their own, from any thread, so a message is
+  /// written once, by the thread that worked it out); sent(sample) once all have.
+  RobotMessage& outgoing(std::int64_t sample, int robot);
+  void sent(std::int64_t sample) { lastSent_ = sample; }
   /// Delivers, on every link, the message its delay selects, at the start of `sample`.
   /// A link delivers nothing while it is down or lost, or while its sender is silent.
   void deliver(std::int64_t sample, const Seams& seams);

@@ -84,7 +84,6 @@ Simulation::Simulation(SimulationDef def) : state_(std::make_unique<State>(std::
   if (s.def.safety.enabled) s.safety.emplace(s.def.safety, s.def.world, s.def.robots);
   s.record.safetyLayer = s.def.safety.enabled;
   s.communication = CommunicationLayer(s.def.estimationGraph, s.def.controlGraph, initial, s.def.messageHistory);
-  s.outboxes.resize(static_cast<std::size_t>(n));
   s.isolatedNow.assign(static_cast<std::size_t>(n), 0);
   s.leaders.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) s.leaders[static_cast<std::size_t>(i)] = s.robots[i].role == Role::kLeader;
@@ -330,16 +329,16 @@ bool Simulation::State::stopIfNotFinite() {
 }
 
 void Simulation::State::broadcast() {
-  // Without the safety layer each robot's pass through the sample has filled its outbox.
+  // Without the safety layer each robot's pass through the sample has filled its message.
   if (safety) parallel.forEach(robots.size(), [this](std::size_t i) { fillOutbox(i); });
-  communication.send(sample, outboxes);
+  communication.sent(sample);
 }
 
 void Simulation::State::fillOutbox(std::size_t i) {
   RobotRuntime& r = robots[i];
   const RobotSeam& seam = seams.robots[i];
   if (seam.present && seam.computes) r.xi = integrateEstimate(r.xi, r.xidot, period());
-  RobotMessage& m = outboxes[i];
+  RobotMessage& m = communication.outgoing(sample, static_cast<int>(i));
   // A byzantine robot's messages carry a wrong estimate; its own stays right.
   m.xi = wrapState(r.xi + seam.sentEstimateError);
   m.xidot = r.xidot;

@@ -127,8 +127,6 @@ struct Simulation::State {
   std::vector<SimEvent> events;
   std::array<MetricAccumulator, 4> teamMetrics;
   LeaderReachability reachability;
-  // Scratch space reused every sample, so the step allocates nothing.
-  std::vector<RobotMessage> outboxes;
   // Each follower's estimator found no neighbour (eq. 3 cannot run), written by its own
   // estimator; here and not in RobotRuntime, since reportIsolation reads every robot's.
   std::vector<char> isolatedNow;
@@ -136,7 +134,7 @@ struct Simulation::State {
   // estimators: a byte a neighbour, not a line of the neighbour's runtime state each.
   std::vector<char> leaders;
   std::vector<char> reportedIsolated;  // isolation as last reported in an event
-  std::vector<char> checkedRobots;     // robots whose record must be finite this sample
+  std::vector<char> checkedRobots;     // robots whose record must be finite this sample (scratch)
   std::optional<SimulationFailure> failure;
   // The execution model (section 7): robots sample on their own clocks and messages
   // travel in continuous time; motors with latency or an acceleration limit.

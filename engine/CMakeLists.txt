@@ -36,6 +36,7 @@ add_library(formsim_engine STATIC
   src/message_channel.cpp
   src/motor_model.cpp
   src/robot_parallel.cpp
+  src/thread_crew.cpp
 )
 if(FORMSIM_QUIET_BOX2D_TIMERS)
   target_sources(formsim_engine PRIVATE src/quiet_box2d_timers.cpp)

@@ -1,5 +1,7 @@
 #include "robot_parallel.hpp"
 
+#include "thread_crew.hpp"
+
 #include <tbb/blocked_range.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
@@ -22,7 +24,10 @@ RobotParallel::RobotParallel(int threads) : threads_(threads) {
   // More threads than the machine has would only wait for a core (and oneTBB warns on
   // stderr that it cannot start them); the results are the same either way.
   const int usable = std::min(threads_, tbb::info::default_concurrency());
-  if (usable > 1) arena_ = std::make_unique<Arena>(usable);
+  if (usable > 1) {
+    arena_ = std::make_unique<Arena>(usable);
+    crew_ = std::make_unique<ThreadCrew>();
+  }
 }
 
 RobotParallel::~RobotParallel() = default;
@@ -34,17 +39,30 @@ void RobotParallel::alongside(const std::function<void()>& background, const std
     return;
   }
   // Both in one visit to the arena: the background task waits in this thread's queue,
-  // where the other thread takes it (the oldest task is what another thread steals),
+  // where another thread takes it (the oldest task is what another thread steals), and
+  // then helps with the foreground's loops, as the other threads do from the start,
   // while this one goes straight on to the foreground.
   arena_->arena.execute([&] {
+    ThreadCrew& crew = *crew_;
     tbb::task_group group;
-    group.run(background);
-    foreground();
+    {
+      const ThreadCrew::Shift shift(crew);  // before the members start, and also if the foreground throws
+      group.run([&] {
+        background();
+        crew.help();
+      });
+      for (int t = 2; t < arena_->arena.max_concurrency(); ++t) group.run([&] { crew.help(); });
+      foreground();
+    }
     group.wait();
   });
 }
 
 void RobotParallel::runRanges(std::size_t count, RangeFunction run, const void* context) {
+  if (crew_->onShift()) {  // alongside()'s foreground
+    crew_->runLoop(count, kMinRobotsPerTask, run, context);
+    return;
+  }
   // Small tasks, taken by work stealing, not a fixed split: on a machine shared with other
   // work, a thread that loses its core holds up at most one task while the others take the
   // rest. Which thread runs a robot changes nothing.

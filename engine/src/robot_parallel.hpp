@@ -10,6 +10,8 @@
 
 namespace formsim::engine {
 
+class ThreadCrew;
+
 class RobotParallel {
  public:
   /// threads = 1 runs every loop inline, as a plain loop in robot order.
@@ -38,7 +40,10 @@ class RobotParallel {
 
   /// Runs background() on another thread while foreground() runs on this one, and
   /// returns when both have; with one thread, background() first. Either may call
-  /// forEach; neither may touch what the other writes.
+  /// forEach; neither may touch what the other writes. The other threads stay at hand
+  /// (spinning) until foreground() returns, so that its loops, one per physics step
+  /// between steps of Box2D, start on every thread at once, not when a sleeping thread
+  /// has woken (tens of microseconds each).
   void alongside(const std::function<void()>& background, const std::function<void()>& foreground);
 
   /// Below this many robots a task costs more to hand over than its robots take.
@@ -50,7 +55,8 @@ class RobotParallel {
 
   struct Arena;
   int threads_ = 1;
-  std::unique_ptr<Arena> arena_;  // only when more than one thread can run
+  std::unique_ptr<Arena> arena_;     // only when more than one thread can run
+  std::unique_ptr<ThreadCrew> crew_;  // the threads at hand during alongside(), with arena_
 };
 
 }  // namespace formsim::engine

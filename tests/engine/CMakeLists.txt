@@ -23,4 +23,5 @@ formsim_add_test_binary(formsim_engine_tests
     execution_model_test.cpp
     robot_clock_step_test.cpp
     robot_parallel_test.cpp
+    thread_crew_test.cpp
   LIBS formsim_engine formsim_engine_internals)

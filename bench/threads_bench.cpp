@@ -1,9 +1,12 @@
 // The robot stack on 1 and 2 threads (simulation.threads), 10,000 robots of the sparse
 // team, one controller sample an iteration; Box2D's step is on one thread in both.
 // Run:  build/bench/formsim_threads_bench --benchmark_repetitions=5
-// The line at the end gives the medians and the speed-up; threads_bench.csv holds them.
+// The line at the end gives the medians and the speed-up, and how far apart the two
+// cores were (a cache line's round trip between them, before and after): two threads
+// gain less when every line they share crosses dies. threads_bench.csv holds them.
 #include "bench_args.hpp"
 #include "bench_scenes.hpp"
+#include "core_round_trip.hpp"
 
 #include <benchmark/benchmark.h>
 #include <formsim/engine/simulation.hpp>
@@ -52,16 +55,21 @@ int main(int argc, char** argv) {
   const std::string csvPath = formsim::bench::csvPathArgument(argc, argv, "threads_bench.csv");
   benchmark::Initialize(&argc, argv);
   MedianCollector reporter;
+  const double tripBefore = formsim::bench::coreRoundTripNs();
   benchmark::RunSpecifiedBenchmarks(&reporter);
+  const double tripAfter = formsim::bench::coreRoundTripNs();
   auto& ms = reporter.msPerSample;
   if (!ms.count(1) || !ms.count(2)) return 0;
   const double steps = 5.0 * kRobots;  // robot-steps per sample
   const double speedup = ms[1] / ms[2];
   std::printf("\n%d robots, ns per robot-step (medians): 1 thread %.1f, 2 threads %.1f; speed-up %.2fx\n", kRobots,
               ms[1] * 1e6 / steps, ms[2] * 1e6 / steps, speedup);
+  std::printf("a cache line's round trip between the first two cores: %.0f ns before, %.0f ns after\n", tripBefore,
+              tripAfter);
   std::ofstream csv(csvPath);
-  csv << "robots,ns_1_thread,ns_2_threads,speedup\n"
-      << kRobots << "," << ms[1] * 1e6 / steps << "," << ms[2] * 1e6 / steps << "," << speedup << "\n";
+  csv << "robots,ns_1_thread,ns_2_threads,speedup,core_round_trip_before_ns,core_round_trip_after_ns\n"
+      << kRobots << "," << ms[1] * 1e6 / steps << "," << ms[2] * 1e6 / steps << "," << speedup << "," << tripBefore
+      << "," << tripAfter << "\n";
   std::printf("CSV in %s\n", csvPath.c_str());
   return 0;
 }

@@ -75,8 +75,9 @@ def step_table(data):
 def threads_table(data, step_data=()):
     out = ["The robot stack on threads (`simulation.threads`), 10,000 robots of the same team "
            "(`build/bench/formsim_threads_bench --benchmark_repetitions=5`, medians):", "",
-           "| robots | 1 thread, ns per robot-step | 2 threads | speed-up | bound with Box2D on one thread |",
-           "|---:|---:|---:|---:|---:|"]
+           "| robots | 1 thread, ns per robot-step | 2 threads | speed-up | bound with Box2D on one thread "
+           "| cores' round trip (ns) |",
+           "|---:|---:|---:|---:|---:|---:|"]
     # Box2D's step stays on one thread: with b its share of the one-thread step (the bare
     # quiet-timer step over formsim's, from the step benchmark), two threads can at most
     # give 1 / (b + (1 - b) / 2).
@@ -84,8 +85,10 @@ def threads_table(data, step_data=()):
     for r in data:
         b = share.get(r["robots"])
         bound = f"{1.0 / (b + (1.0 - b) / 2.0):.2f}x (Box2D {100 * b:.0f} %)" if b else "-"
+        trips = [r.get(k) for k in ("core_round_trip_before_ns", "core_round_trip_after_ns")]
+        trip = " / ".join(num(t, 0) for t in trips) if all(trips) else "-"
         out.append(f"| {r['robots']} | {num(r['ns_1_thread'], 0)} | {num(r['ns_2_threads'], 0)} | "
-                   f"{num(r['speedup'], 2)}x | {bound} |")
+                   f"{num(r['speedup'], 2)}x | {bound} | {trip} |")
     return out
 
 

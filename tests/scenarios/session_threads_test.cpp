@@ -58,6 +58,16 @@ TEST(SessionThreads, ShippedGridHasOneDigestForEveryThreadCount) {
   expectSameDigestForEveryThreadCount(shippedText("examples/grid100.toml"), kGrid320);
 }
 
+// The drive trains are solved sixteen robots to a batch, and their loop is split over the
+// threads (the crew of thread_crew.hpp through the physics steps) only from 128 batches
+// on: 2,200 robots (50 x 44, 138 batches) for half a second.
+TEST(SessionThreads, DriveTrainsSplitOverThreadsHaveOneDigest) {
+  expectSameDigestForEveryThreadCount(shippedText("examples/grid100.toml"),
+                                      {"team.count=2200", "formation.columns=50", "team.leaders=[1, 50, 2151, 2200]",
+                                       "world.bounds=[[-40.0, -40.0], [40.0, 40.0]]", "simulation.duration=0.5",
+                                       "output.record_every=1"});
+}
+
 // Faults that draw from random streams (sensor noise, Bernoulli loss) and change the team
 // while it runs (a robot lost, a wheel weakened, a leader switched).
 TEST(SessionThreads, FaultsHaveOneDigestForEveryThreadCount) {

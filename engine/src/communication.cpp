@@ -51,15 +51,6 @@ CommunicationLayer::CommunicationLayer(const Digraph& estimation, const Digraph&
   assert(history >= 1);
 }
 
-void CommunicationLayer::send(std::int64_t sample, std::span<const RobotMessage> outboxes) {
-  for (std::size_t i = 0; i < outboxes.size(); ++i) {
-    RobotMessage& m = outgoing(sample, static_cast<int>(i));
-    m = outboxes[i];
-    m.sentAt = sample;
-  }
-  sent(sample);
-}
-
 RobotMessage& CommunicationLayer::outgoing(std::int64_t sample, int robot) {
   RobotMessage& m = history_[static_cast<std::size_t>(sample % static_cast<std::int64_t>(history_.size()))]
                             [static_cast<std::size_t>(robot)];

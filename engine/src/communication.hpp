@@ -1,7 +1,8 @@
 #pragma once
 // The communication layer: the messages robots send, kept for a short history for
-// delayed delivery (the newest row is the robots' outboxes), and each link's inbox. Delivery happens once per controller sample,
-// link by link, as the seams allow; the estimator and the controller only read inboxes.
+// delayed delivery (the newest row is the robots' outboxes), and each link's inbox.
+// Delivery happens once per controller sample, link by link, as the seams allow; the
+// estimator and the controller only read inboxes.
 
 #include <formsim/engine/formation_state.hpp>
 #include <formsim/engine/graph.hpp>
@@ -55,8 +56,6 @@ class CommunicationLayer {
   CommunicationLayer(const Digraph& estimation, const Digraph& control,
                      std::vector<RobotMessage> initial, int history);
 
-  /// Stores every robot's message sent at the end of `sample`.
-  void send(std::int64_t sample, std::span<const RobotMessage> outboxes);
   /// Where robot `robot`'s message sent at the end of `sample` is kept, stamped, for the
   /// robot to fill in place (robots fill their own, from any thread, so a message is
   /// written once, by the thread that worked it out); sent(sample) once all have.

@@ -40,10 +40,10 @@ class RobotParallel {
 
   /// Runs background() on another thread while foreground() runs on this one, and
   /// returns when both have; with one thread, background() first. Either may call
-  /// forEach; neither may touch what the other writes. The other threads stay at hand
-  /// (spinning) until foreground() returns, so that its loops, one per physics step
-  /// between steps of Box2D, start on every thread at once, not when a sleeping thread
-  /// has woken (tens of microseconds each).
+  /// forEach; neither may touch what the other writes. The other threads (the one that
+  /// runs background() once it has) stay at hand, spinning, until foreground() returns,
+  /// so that its loops, one per physics step between steps of Box2D, start on them at
+  /// once, not when a sleeping thread has woken (tens of microseconds each).
   void alongside(const std::function<void()>& background, const std::function<void()>& foreground);
 
   /// Below this many robots a task costs more to hand over than its robots take.

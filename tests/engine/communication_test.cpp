@@ -44,6 +44,17 @@ std::vector<RobotMessage> outboxes(std::int64_t k) {
   return out;
 }
 
+// Every robot's message of sample k, each filled in place as a robot's pass fills its own.
+void sendAll(CommunicationLayer& comm, std::int64_t k, const std::vector<RobotMessage>& messages) {
+  for (std::size_t i = 0; i < messages.size(); ++i) {
+    RobotMessage& m = comm.outgoing(k, static_cast<int>(i));
+    m.xi = messages[i].xi;
+    m.xidot = messages[i].xidot;
+    m.trackingError = messages[i].trackingError;
+  }
+  comm.sent(k);
+}
+
 }  // namespace
 
 TEST(Communication, InitialInboxesHoldTheInitialMessage) {
@@ -71,13 +82,13 @@ TEST(Communication, SendThenDeliverGivesFreshMessages) {
   Net net;
   CommunicationLayer comm = net.layer(1);
   comm.deliver(0, net.seams);
-  comm.send(0, outboxes(0));
+  sendAll(comm, 0, outboxes(0));
   comm.deliver(1, net.seams);
   const EstimationInbox& in = comm.estimationInboxes(2)[0];  // 1 -> 2
   EXPECT_TRUE(in.fresh);
   EXPECT_EQ(in.message.xi.x(), 1.0);
   EXPECT_EQ(in.message.sentAt, 0);
-  comm.send(1, outboxes(1));
+  sendAll(comm, 1, outboxes(1));
   comm.deliver(2, net.seams);
   EXPECT_EQ(comm.estimationInboxes(2)[0].message.xi.x(), 101.0);
   EXPECT_EQ(comm.estimationInboxes(2)[0].message.xidot.y(), 1.0);
@@ -88,7 +99,7 @@ TEST(Communication, DownLostOrSilentGivesNoFreshMessage) {
   Net net;
   CommunicationLayer comm = net.layer(1);
   comm.deliver(0, net.seams);
-  comm.send(0, outboxes(0));
+  sendAll(comm, 0, outboxes(0));
   net.seams.estimationLinks[0].up = false;      // 0 -> 1 down
   net.seams.estimationLinks[1].lostNow = true;  // 2 -> 1 loses this sample's message
   net.seams.robots[1].sends = false;            // 1 is silent: 1 -> 2 and 1 -> 0 (control)
@@ -100,7 +111,7 @@ TEST(Communication, DownLostOrSilentGivesNoFreshMessage) {
   EXPECT_EQ(comm.estimationInboxes(1)[0].message.xi.x(), 10.0);
   // Back up: the next sample's message arrives.
   net.seams = Net().seams;
-  comm.send(1, outboxes(1));
+  sendAll(comm, 1, outboxes(1));
   comm.deliver(2, net.seams);
   EXPECT_TRUE(comm.estimationInboxes(1)[0].fresh);
   EXPECT_EQ(comm.estimationInboxes(1)[0].message.xi.x(), 100.0);
@@ -115,7 +126,7 @@ TEST(Communication, DelayTwoDeliversTheMessageSentTwoSamplesEarlier) {
   comm.deliver(0, net.seams);
   EXPECT_TRUE(comm.estimationInboxes(1)[0].fresh);  // the initial message, as always at 0
   for (std::int64_t k = 1; k <= 8; ++k) {
-    comm.send(k - 1, outboxes(k - 1));
+    sendAll(comm, k - 1, outboxes(k - 1));
     comm.deliver(k, net.seams);
     const EstimationInbox& in = comm.estimationInboxes(1)[0];
     if (k < 3) {
@@ -130,7 +141,7 @@ TEST(Communication, DelayTwoDeliversTheMessageSentTwoSamplesEarlier) {
   CommunicationLayer shortHistory = net.layer(2);
   shortHistory.deliver(0, net.seams);
   for (std::int64_t k = 1; k <= 6; ++k) {
-    shortHistory.send(k - 1, outboxes(k - 1));
+    sendAll(shortHistory, k - 1, outboxes(k - 1));
     shortHistory.deliver(k, net.seams);
     EXPECT_FALSE(shortHistory.estimationInboxes(1)[0].fresh) << k;
   }
@@ -146,20 +157,20 @@ TEST(Communication, NoReorderingUnlessAllowed) {
     CommunicationLayer comm = net.layer(5);
     comm.deliver(0, net.seams);
     for (std::int64_t k = 1; k <= 5; ++k) {
-      comm.send(k - 1, outboxes(k - 1));
+      sendAll(comm, k - 1, outboxes(k - 1));
       comm.deliver(k, net.seams);
     }
     EXPECT_EQ(comm.estimationInboxes(1)[0].message.sentAt, 4);
     net.seams.estimationLinks[0].delaySamples = 3;
     net.seams.estimationLinks[0].reorder = reorder;
-    comm.send(5, outboxes(5));
+    sendAll(comm, 5, outboxes(5));
     comm.deliver(6, net.seams);
     const EstimationInbox& in = comm.estimationInboxes(1)[0];
     EXPECT_EQ(in.fresh, reorder);
     EXPECT_EQ(in.message.sentAt, reorder ? 2 : 4);
     // Shrinking back to 0 jumps to the newest message in either case.
     net.seams.estimationLinks[0].delaySamples = 0;
-    comm.send(6, outboxes(6));
+    sendAll(comm, 6, outboxes(6));
     comm.deliver(7, net.seams);
     EXPECT_TRUE(comm.estimationInboxes(1)[0].fresh);
     EXPECT_EQ(comm.estimationInboxes(1)[0].message.sentAt, 6);
@@ -174,11 +185,11 @@ TEST(Communication, ConstantDelayDeliversEverySample) {
   CommunicationLayer comm = net.layer(2);
   net.seams.estimationLinks[2].delaySamples = 1;  // 1 -> 2
   comm.deliver(0, net.seams);
-  comm.send(0, outboxes(0));
+  sendAll(comm, 0, outboxes(0));
   comm.deliver(1, net.seams);
   EXPECT_FALSE(comm.estimationInboxes(2)[0].fresh);  // the initial message again: a duplicate
   for (std::int64_t k = 2; k <= 6; ++k) {
-    comm.send(k - 1, outboxes(k - 1));
+    sendAll(comm, k - 1, outboxes(k - 1));
     comm.deliver(k, net.seams);
     EXPECT_TRUE(comm.estimationInboxes(2)[0].fresh);
     EXPECT_EQ(comm.estimationInboxes(2)[0].message.sentAt, k - 2);

@@ -1,4 +1,5 @@
 #include "sweep_file.hpp"
+#include <formsim/scenarios/toml_parse.hpp>
 
 #include <formsim/scenarios/input_file.hpp>
 #include <formsim/scenarios/loader.hpp>
@@ -51,7 +52,7 @@ bool isSweepFile(const std::string& path) {
   std::string text, error;
   if (!scenarios::readInputFile(path, text, error)) return false;
   try {
-    const toml::table root = toml::parse(text, path);
+    const toml::table root = scenarios::parseToml(text, path);
     return root.contains("sweep") && root.get("sweep")->is_table();
   } catch (const toml::parse_error&) {
     return false;  // the scenario loader reports the syntax error

@@ -2,6 +2,7 @@
 // overrides and read every table, collecting every problem; the engine's validate() has the
 // last word on a scenario that read cleanly.
 #include <formsim/scenarios/loader.hpp>
+#include <formsim/scenarios/toml_parse.hpp>
 #include <formsim/scenarios/overrides.hpp>
 
 #include "diagnostic_sink.hpp"
@@ -254,19 +255,20 @@ LoadResult loadScenarioText(const std::string& text, const std::string& sourceNa
   try {
     toml::table root;
     try {
-      root = toml::parse(text, sourceName);
+      root = parseToml(text, sourceName);
     } catch (const toml::parse_error& error) {
       sink.error(error.source(), "", "TOML syntax error: " + std::string(error.description()));
       result.diagnostics = sink.takeSorted();
       return result;
     }
     // Profiles first, so that --set can change what a profile gave.
-    resolveIncludes(root, sourceName, sink);
+    std::vector<std::string> profiles = resolveIncludes(root, sourceName, sink);
     for (Diagnostic& problem : applyOverrides(root, overrides)) {
       sink.add(problem.severity, std::move(problem.where), std::move(problem.keyPath),
                std::move(problem.message));
     }
     ScenarioDef def = readScenario(root, sourceName, overrides, sink);
+    def.profiles = std::move(profiles);
     if (interruptRequested()) {
       sink.add(Severity::kError, SourceLocation{sourceName, 0, 0}, "", "loading was interrupted");
     }
@@ -295,7 +297,7 @@ bool isProfileFile(const std::string& path) {
   std::string text, error;
   if (!readInputFile(path, text, error)) return false;
   try {
-    const toml::table root = toml::parse(text, path);
+    const toml::table root = parseToml(text, path);
     return root.contains("profile") && root.get("profile")->is_table();
   } catch (const toml::parse_error&) {
     return false;  // the scenario loader reports the syntax error
@@ -320,7 +322,7 @@ std::vector<Diagnostic> checkProfileFile(const std::string& path) {
   std::string profileText, error;
   if (readInputFile(path, profileText, error)) {
     try {
-      const toml::table root = toml::parse(profileText, path);
+      const toml::table root = parseToml(profileText, path);
       DiagnosticSink sink(path);
       TableReader profile(root.get("profile") ? root.get("profile")->as_table() : nullptr, "profile", sink);
       std::string unused;

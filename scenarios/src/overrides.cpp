@@ -1,4 +1,5 @@
 #include <formsim/scenarios/overrides.hpp>
+#include <formsim/scenarios/toml_parse.hpp>
 
 #include "diagnostic_sink.hpp"
 #include "toml_reader.hpp"
@@ -76,13 +77,13 @@ std::string basicString(std::string_view text) {
 toml::table parseValue(std::string_view text, const std::string& argument) {
   const std::string name = std::string(kOverrideSource) + " " + argument;
   try {
-    toml::table doc = toml::parse("v = " + std::string(text), name);
+    toml::table doc = parseToml("v = " + std::string(text), name);
     if (doc.size() == 1 && doc.contains("v")) {
       return doc;
     }
   } catch (const toml::parse_error&) {
   }
-  return toml::parse("v = " + basicString(text), name);
+  return parseToml("v = " + basicString(text), name);
 }
 
 class OverrideApplier {
@@ -98,6 +99,11 @@ class OverrideApplier {
       return;
     }
     const std::vector<std::string> segments = splitPath(key);
+    if (segments.size() > kMaxKeyParts) {
+      fail("", "a key path of " + std::to_string(segments.size()) + " parts; at most " +
+                   std::to_string(kMaxKeyParts) + " are read");
+      return;
+    }
     for (const std::string& segment : segments) {
       if (segment.empty()) {
         fail(std::string(key), "empty segment in key path \"" + std::string(key) + "\"");
@@ -145,6 +151,11 @@ class OverrideApplier {
           fail(path, "`" + parentPath + "` is an array: expected an index, got `" + segment + "`");
           return;
         }
+        // An index equal to the count appends an entry: the value itself at the end of
+        // the path, else a new table for the rest of the path to fill.
+        const bool appendsTable = *index == array->size() && !last && !parseIndex(segments[i + 1]) &&
+                                  (array->empty() || array->back().is_table());
+        if (appendsTable) array->push_back(toml::table{});
         if (*index > array->size() || (*index == array->size() && !last)) {
           const std::string name = entryName(parentPath, segments[i - 1]);
           fail(path, "the scenario has no " + name + " " + segment + ": `" + parentPath + "` has " +

@@ -11,12 +11,14 @@
 
 #include <toml++/toml.h>
 #include <string>
+#include <vector>
 
 namespace formsim::scenarios {
 
 /// Replaces `root`'s `include` by the contents of the files it names. `sourceName` is the
 /// file `root` was parsed from. Problems go to `sink`, which learns where each profile was
 /// included, so that its later messages say so too.
-void resolveIncludes(toml::table& root, const std::string& sourceName, DiagnosticSink& sink);
+/// Returns the profile files read, each once, as they were named.
+std::vector<std::string> resolveIncludes(toml::table& root, const std::string& sourceName, DiagnosticSink& sink);
 
 }  // namespace formsim::scenarios

@@ -1,5 +1,6 @@
 // Sweep files: [sweep] and [[axes]] (docs/sweeps.md).
 #include <formsim/engine/random.hpp>
+#include <formsim/scenarios/toml_parse.hpp>
 #include <formsim/scenarios/input_file.hpp>
 #include <formsim/scenarios/run_outputs.hpp>
 #include <formsim/scenarios/sweep.hpp>
@@ -108,7 +109,7 @@ std::vector<std::string> faultIds(const std::string& scenarioPath) {
   std::string text, error;
   if (!readInputFile(scenarioPath, text, error)) return ids;
   try {
-    const toml::table root = toml::parse(text, scenarioPath);
+    const toml::table root = parseToml(text, scenarioPath);
     if (const toml::array* list = root["faults"].as_array()) {
       for (const toml::node& entry : *list) {
         const toml::table* table = entry.as_table();
@@ -396,7 +397,7 @@ SweepLoadResult loadSweepFile(const std::string& path) {
   try {
     toml::table root;
     try {
-      root = toml::parse(text, path);
+      root = parseToml(text, path);
     } catch (const toml::parse_error& error) {
       sink.error(error.source(), "", "TOML syntax error: " + std::string(error.description()));
       result.diagnostics = sink.takeSorted();

@@ -53,6 +53,18 @@ TEST(Overrides, AnIndexOneBeyondTheEndAppends) {
   EXPECT_EQ(result.scenario->sim.robots[2].id, 3);
 }
 
+// The same entry key by key: the first key at the new index starts the entry.
+TEST(Overrides, AnIndexOneBeyondTheEndStartsAnEntryThatLaterKeysFill) {
+  const LoadResult result =
+      withOverrides({"robots.2.id=3", "robots.2.start=[1, 0, 0]", "robots.2.offset=[0, -0.9]"});
+  ASSERT_TRUE(result.ok()) << dump(result);
+  ASSERT_EQ(result.scenario->sim.robots.size(), 3u);
+  EXPECT_EQ(result.scenario->sim.robots[2].id, 3);
+  EXPECT_EQ(result.scenario->sim.robots[2].startPose, Eigen::Vector3d(1, 0, 0));
+  // Two beyond the end is still a mistake.
+  EXPECT_FALSE(withOverrides({"robots.3.id=4"}).ok());
+}
+
 TEST(Overrides, TextThatIsNotTomlIsAString) {
   const LoadResult result = withOverrides({"trajectory.start=[1, 2"});
   const Diagnostic* d = findDiagnostic(result, "trajectory.start");

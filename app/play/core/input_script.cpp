@@ -1,4 +1,5 @@
 #include "core/input_script.hpp"
+#include <formsim/scenarios/toml_parse.hpp>
 
 #include "core/fault_form.hpp"
 
@@ -327,7 +328,7 @@ class LineParser {
       return "`inject`: " + problem;
     }
     try {
-      toml::table parsed = toml::parse(text);
+      toml::table parsed = scenarios::parseToml(text);
       e_.entry = rest.front() == '{' && parsed["entry"].is_table() ? *parsed["entry"].as_table() : parsed;
     } catch (const toml::parse_error& error) {
       return "`inject`: not a fault entry: " + std::string(error.description());

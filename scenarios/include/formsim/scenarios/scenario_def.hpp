@@ -47,6 +47,7 @@ struct ScenarioDef {
   std::string name;         ///< [scenario] name, or the file's stem
   std::string description;
   std::string sourcePath;   ///< the file it came from
+  std::vector<std::string> profiles;  ///< the profile files it included, each once
   engine::SimulationDef sim;
   OutputDef output;
   std::vector<faults::FaultDef> faults;  ///< [[faults]], in file order

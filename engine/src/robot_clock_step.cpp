@@ -45,6 +45,7 @@ bool Simulation::State::advanceOnRobotClocks() {
   if (stopIfNotFinite()) return false;
   const double h = def.physicsStep;
   for (int n = 0; n < def.stepsPerSample; ++n) {
+    if (stopAsked()) return false;
     const double stepStart = static_cast<double>(step) * h;
     const double stepEnd = stepStart + h;
     // The samples that start in this step, earliest first, equal starts by robot index.

@@ -149,11 +149,12 @@ bool Simulation::advance(SampleHook* hook) {
   s.parallel.alongside([&s, &frame] { s.recordTeamFromRecord(frame); },
                        [&s] {
                          s.broadcast();  // send xi_i[k+1] = xi_i[k] + T xidot_i[k]
-                         for (int i = 0; i < s.def.stepsPerSample; ++i) {
+                         for (int i = 0; i < s.def.stepsPerSample && !s.stopAsked(); ++i) {
                            s.actuate();      // motors and tyres
                            s.stepPhysics();  // Box2D: contacts, integration; contact events
                          }
                        });
+  if (s.cutShort) return false;
   s.proximity.publish(s.record, s.parallel);  // each robot's nearest chassis, on its own thread
   ++s.sample;
   return true;
@@ -349,7 +350,11 @@ const SimulationDef& Simulation::def() const { return state_->def; }
 std::int64_t Simulation::sample() const { return state_->sample; }
 std::int64_t Simulation::step() const { return state_->step; }
 double Simulation::time() const { return static_cast<double>(state_->step) * state_->def.physicsStep; }
-bool Simulation::finished() const { return state_->failure || state_->sample >= state_->def.totalSamples(); }
+bool Simulation::finished() const {
+  return state_->failure || state_->cutShort || state_->sample >= state_->def.totalSamples();
+}
+void Simulation::setStopFlag(const std::atomic<bool>* stop) { state_->stop = stop; }
+bool Simulation::cutShort() const { return state_->cutShort; }
 const std::optional<SimulationFailure>& Simulation::failure() const { return state_->failure; }
 const SampleRecord& Simulation::lastRecord() const { return state_->record; }
 

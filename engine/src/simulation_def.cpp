@@ -17,11 +17,15 @@ const char* roleName(Role role) {
   return "?";
 }
 
-std::int64_t SimulationDef::totalSamples() const {
-  // Rounded in double first: a duration that validate() refuses must not overflow here.
-  const double samples = std::round(duration / controllerPeriod());
+std::int64_t SimulationDef::totalSamples() const { return sampleAt(duration); }
+
+std::int64_t SimulationDef::sampleAt(double seconds) const { return samplesIn(seconds, controllerPeriod()); }
+
+std::int64_t samplesIn(double seconds, double period) {
+  // Rounded in double first: a time past 9.2e18 samples must not wrap to a negative count.
+  const double samples = std::round(seconds / period);
   if (!(samples >= 0.0)) return 0;
-  return samples < 9.0e18 ? static_cast<std::int64_t>(samples) : std::numeric_limits<std::int64_t>::max();
+  return samples < static_cast<double>(kNeverSample) ? static_cast<std::int64_t>(samples) : kNeverSample;
 }
 
 namespace {

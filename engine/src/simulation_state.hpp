@@ -136,6 +136,13 @@ struct Simulation::State {
   std::vector<char> reportedIsolated;  // isolation as last reported in an event
   std::vector<char> checkedRobots;     // robots whose record must be finite this sample (scratch)
   std::optional<SimulationFailure> failure;
+  const std::atomic<bool>* stop = nullptr;  // Simulation::setStopFlag
+  bool cutShort = false;
+  // Whether a stop was asked for; then the sample in progress ends at this physics step.
+  bool stopAsked() {
+    if (stop && stop->load(std::memory_order_relaxed)) cutShort = true;
+    return cutShort;
+  }
   // The execution model (section 7): robots sample on their own clocks and messages
   // travel in continuous time; motors with latency or an acceleration limit.
   bool onRobotClocks = false;

@@ -14,9 +14,7 @@ namespace {
 
 using engine::Role;
 
-std::int64_t toSamples(double seconds, double period) {
-  return static_cast<std::int64_t>(std::llround(seconds / period));
-}
+std::int64_t toSamples(double seconds, double period) { return engine::samplesIn(seconds, period); }
 
 double drawTime(const TimeSpec& spec, engine::Random& stream) {
   return spec.random ? stream.uniform(spec.low, spec.high) : spec.value;

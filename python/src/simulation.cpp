@@ -106,7 +106,7 @@ void Simulation::run(std::optional<double> until) {
   InUse use(*this);
   if (until && !std::isfinite(*until)) throw py::value_error("until must be a finite time in s");
   const engine::SimulationDef& def = session_->simulation().def();
-  const std::int64_t target = until ? std::min<std::int64_t>(std::llround(*until / def.controllerPeriod()), def.totalSamples())
+  const std::int64_t target = until ? std::min(def.sampleAt(*until), def.totalSamples())
                                     : def.totalSamples();
   // Slices of about 10 ms of stepping, so that Ctrl-C is seen between them.
   runInSlices([&] {

@@ -236,11 +236,11 @@ class ExpectReader {
           error("since", "fault " + quote(def.fault) + " is permanent (it has no `duration`), so it has no end");
       }
       if (fault && def.edge == FaultEdge::kDefault) def.edge = fault->duration ? FaultEdge::kEnd : FaultEdge::kStart;
-      table_.number("from", def.from, hasFault ? Bounds{} : kNonNegative);
+      table_.number("from", def.from, hasFault ? kRelativeTime : kTime);
       if (const toml::node* to = table_.get("to")) {
         if (recovery) {
           error("to", "`to` does not apply to `recovers_below`: its deadline is `within`");
-        } else if (table_.number("to", def.to, kNonNegative) && def.to <= def.from) {
+        } else if (table_.number("to", def.to, kTime) && def.to <= def.from) {
           error("to", "the window must end after it starts: `to` = " + formatNumber(def.to) + " is not after `from` = " +
                           formatNumber(def.from));
         }
@@ -248,10 +248,10 @@ class ExpectReader {
       }
     }
     if (recovery) {
-      if (table_.require("within")) table_.number("within", def.within, kPositive);
+      if (table_.require("within")) table_.number("within", def.within, kTimeSpan);
       // Unless the entry overrides it, the hold is [recovery]'s: one definition of recovery.
       def.hold = recovery_.holdTime;
-      table_.number("hold", def.hold, kNonNegative);
+      table_.number("hold", def.hold, kTime);
       def.scenarioRecovery = recovery_;
     } else {
       for (std::string_view key : {"within", "hold"})

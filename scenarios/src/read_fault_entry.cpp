@@ -73,7 +73,7 @@ class FaultReader {
     const toml::node* node = table_.get(key);
     if (!node) return false;
     const std::string path = table_.pathOf(key);
-    const Bounds bounds = key == "duration" ? kPositive : kNonNegative;
+    const Bounds bounds = key == "duration" ? kTimeSpan : kTime;
     if (const toml::table* range = node->as_table()) {
       TableReader reader(range, path, sink_);
       bool ok = false;
@@ -84,6 +84,8 @@ class FaultReader {
           const double low = (*pair)[0], high = (*pair)[1];
           if (std::string problem = checkBounds(low, bounds); !problem.empty()) {
             sink_.error(uniform.source(), uniformPath, "low " + problem);
+          } else if (std::string highProblem = checkBounds(high, bounds); !highProblem.empty()) {
+            sink_.error(uniform.source(), uniformPath, "high " + highProblem);
           } else if (high < low) {
             sink_.error(uniform.source(), uniformPath,
                         "expected [low, high] with low <= high, got [" + formatNumber(low) + ", " +

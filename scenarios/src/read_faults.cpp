@@ -207,7 +207,7 @@ faults::RecoveryDef readRecovery(TableReader& table, bool hasFaults) {
       out.metric = *name;
   }
   table.number("threshold", out.threshold, kPositive);
-  table.number("hold", out.holdTime, kNonNegative);
+  table.number("hold", out.holdTime, kTime);
   if (table.present() && !hasFaults) {
     table.sink().warning(table.where(), table.path(),
                          "has no effect without [[faults]]: recovery is judged around faults");

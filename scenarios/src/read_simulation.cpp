@@ -59,7 +59,7 @@ void readSimulation(TableReader& table, const LimitsDef& bounds, engine::Simulat
   if (table.integer64("seed", seed, kNonNegative)) {
     out.seed = static_cast<std::uint64_t>(seed);
   }
-  table.number("settle_time", out.settleTime, kNonNegative);
+  table.number("settle_time", out.settleTime, kTime);
   table.integer("threads", out.threads, within(limits::kThreads));
 
   // The controller runs every whole number of physics steps, so a period that is not one

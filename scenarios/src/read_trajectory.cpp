@@ -109,7 +109,7 @@ void readHolds(TableReader& table, engine::TrajectoryDef& out) {
     TableReader hold(entry, path, table.sink());
     engine::ReferenceHold def;
     if (hold.require("at")) {
-      hold.number("at", def.t, kNonNegative);
+      hold.number("at", def.t, kTime);
     }
     hold.boolean("release", def.release);
     if (!def.release) {

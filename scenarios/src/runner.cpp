@@ -28,6 +28,7 @@ RunReport ScenarioRunner::run(const RunOptions& options) {
     session.attachOutputs(outputs.get());
   }
   if (options.observer) session.addObserver(options.observer);
+  session.setStopFlag(options.stop);
   auto progress = [&](bool done, double wall) {
     if (options.progress) options.progress(RunProgress{session.time(), session.duration(), wall, done});
   };
@@ -37,6 +38,10 @@ RunReport ScenarioRunner::run(const RunOptions& options) {
       break;
     }
     session.step();
+    if (session.simulation().cutShort()) {
+      report.error = "interrupted";
+      break;
+    }
     // A state that stopped being finite, or a full disk, ends the run here.
     const auto& failure = session.simulation().failure();
     if (failure || (outputs && outputs->failed())) {
@@ -50,6 +55,7 @@ RunReport ScenarioRunner::run(const RunOptions& options) {
     if (options.progress && (session.sample() & 31) == 0) progress(false, elapsed());
   }
   if (options.observer) session.removeObserver(options.observer);
+  session.setStopFlag(nullptr);
   session.attachOutputs(nullptr);
   // The session's wall time is the summary's: the last progress line shows the same speed.
   report.wallSeconds = session.wallSeconds();

@@ -125,6 +125,7 @@ bool Session::step() {
   // it counts what observers (frames) cost, as a person waiting for the run sees it.
   const auto start = std::chrono::steady_clock::now();
   const bool advanced = s.run.advance();  // false: the state stopped being finite
+  if (s.sim.cutShort()) return false;    // a stop within the sample: nothing of it to record
   s.afterSample();
   for (SessionObserver* observer : s.observers) observer->afterSample(*this);
   s.wallSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -132,15 +133,16 @@ bool Session::step() {
 }
 
 bool Session::runUntil(double t, const std::atomic<bool>* stop) {
-  const double period = state_->sim.def().controllerPeriod();
-  const auto target = std::min(static_cast<std::int64_t>(std::llround(t / period)),
-                               state_->sim.def().totalSamples());
-  while (sample() < target) {
+  const auto target = std::min(state_->sim.def().sampleAt(t), state_->sim.def().totalSamples());
+  if (stop) setStopFlag(stop);
+  while (sample() < target && !finished()) {
     if (stop && stop->load()) return false;
     step();
   }
-  return true;
+  return !state_->sim.cutShort();
 }
+
+void Session::setStopFlag(const std::atomic<bool>* stop) { state_->run.sim().setStopFlag(stop); }
 
 bool Session::run(const std::atomic<bool>* stop) { return runUntil(duration(), stop); }
 
@@ -189,8 +191,7 @@ void Session::fillSnapshot(engine::WorldSnapshot& snapshot) const {
 }
 
 void Session::applyFaultStructureAt(double t) {
-  const double period = state_->sim.def().controllerPeriod();
-  state_->scheduler.applyStructureAt(state_->sim, static_cast<std::int64_t>(std::llround(t / period)));
+  state_->scheduler.applyStructureAt(state_->sim, state_->sim.def().sampleAt(t));
 }
 
 void Session::recordWarnings(std::span<const std::string> warnings) {

@@ -3,9 +3,13 @@
 // the next index of the schedule and draws from that index's streams, as a file's fault at
 // that position does, which is why a live run and its saved file give the same digest.
 #include "session_state.hpp"
+#include <formsim/scenarios/toml_parse.hpp>
 
 #include "diagnostic_sink.hpp"
 #include "fault_readers.hpp"
+#include "toml_reader.hpp"
+
+#include <formsim/engine/physical_limits.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +22,7 @@ namespace {
 // The file name messages about a live fault entry give.
 constexpr const char* kLiveSource = "inject";
 
-std::string seconds(double t) {
+std::string secondsText(double t) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.6g s", t);
   return buffer;
@@ -49,21 +53,25 @@ static std::optional<std::int64_t> changeSample(const engine::Simulation& sim, s
   const double period = sim.def().controllerPeriod();
   const double now = static_cast<double>(sim.sample()) * period;
   if (sim.finished()) {
-    why = "the run is over (t = " + seconds(now) + ")";
+    why = "the run is over (t = " + secondsText(now) + ")";
     return std::nullopt;
   }
   if (!at) return sim.sample();
-  if (!std::isfinite(*at) || *at < now - 0.5 * period) {
-    why = "at = " + seconds(*at) + " is before the next sample (t = " + seconds(now) + ")";
+  if (!std::isfinite(*at) || *at > engine::limits::kTime.max) {
+    why = "at = " + secondsText(*at) + " is not a time of the run (0 to 1e9 s)";
     return std::nullopt;
   }
-  return std::llround(*at / period);
+  if (*at < now - 0.5 * period) {
+    why = "at = " + secondsText(*at) + " is before the next sample (t = " + secondsText(now) + ")";
+    return std::nullopt;
+  }
+  return sim.def().sampleAt(*at);
 }
 
 LiveResult Session::inject(std::string_view entryToml, std::optional<double> at) {
   toml::table entry;
   try {
-    entry = toml::parse(entryToml, std::string_view(kLiveSource));
+    entry = parseToml(entryToml, std::string_view(kLiveSource));
   } catch (const toml::parse_error& error) {
     DiagnosticSink sink(kLiveSource);
     sink.error(error.source(), "", "TOML syntax error: " + std::string(error.description()));
@@ -95,13 +103,13 @@ LiveResult Session::inject(const toml::table& given, std::optional<double> at) {
     // kept already, covers it.
     const int needed = faults::FaultScheduler::requiredMessageHistory(s.sim.def(), {*def});
     const double earliest = def->at.random ? def->at.low : def->at.value;
-    const std::int64_t lead = std::llround(earliest / period) - s.sim.sample();
+    const std::int64_t lead = s.sim.def().sampleAt(earliest) - s.sim.sample();
     if (needed > s.sim.messageHistory() && lead < needed - s.sim.messageHistory()) {
       const double kept = static_cast<double>(s.sim.messageHistory() - 1) * period;
-      return refused("comm_delay " + def->id + " reaches " + seconds((needed - 1) * period) +
-                         " back, and the session keeps " + seconds(kept) + " of sent messages: " +
+      return refused("comm_delay " + def->id + " reaches " + secondsText((needed - 1) * period) +
+                         " back, and the session keeps " + secondsText(kept) + " of sent messages: " +
                          "inject it to start at t >= " +
-                         seconds(static_cast<double>(s.sim.sample() + needed - s.sim.messageHistory()) * period) +
+                         secondsText(static_cast<double>(s.sim.sample() + needed - s.sim.messageHistory()) * period) +
                          ", or open the session with a longer live delay history",
                      std::move(diagnostics));
     }
@@ -112,7 +120,7 @@ LiveResult Session::inject(const toml::table& given, std::optional<double> at) {
   const auto added = s.scheduler.addFault(std::move(*def), s.sim.sample());
   if (!added.index) return refused("cannot inject " + id + ": " + added.error, std::move(diagnostics));
   const double t = s.scheduler.schedule()[*added.index].tStart;
-  LiveResult out = done("injected " + id + " (" + kind + ") at t = " + seconds(t), t, id);
+  LiveResult out = done("injected " + id + " (" + kind + ") at t = " + secondsText(t), t, id);
   out.diagnostics = std::move(diagnostics);
   return out;
 }
@@ -135,7 +143,7 @@ LiveResult Session::endFault(std::string_view id, std::optional<double> at) {
     if (it == ended.end() || *it != *index) ended.insert(it, *index);
   }
   const double t = static_cast<double>(*end) * s.sim.def().controllerPeriod();
-  return done(std::string(started ? "ended " : "cancelled ") + std::string(id) + " at t = " + seconds(t), t,
+  return done(std::string(started ? "ended " : "cancelled ") + std::string(id) + " at t = " + secondsText(t), t,
               std::string(id));
 }
 
@@ -156,7 +164,7 @@ LiveResult Session::setRole(int robotId, engine::Role role, std::optional<double
   const auto added = s.scheduler.addFault(std::move(def), s.sim.sample());
   if (!added.index) return refused("cannot change a role: " + added.error);
   const double t = s.scheduler.schedule()[*added.index].tStart;
-  return done("robot " + std::to_string(robotId) + " becomes " + engine::roleName(role) + " at t = " + seconds(t) +
+  return done("robot " + std::to_string(robotId) + " becomes " + engine::roleName(role) + " at t = " + secondsText(t) +
                   " (" + id + ")",
               t, id);
 }
@@ -174,11 +182,20 @@ LiveResult Session::State::addHold(engine::ReferenceHold hold, std::optional<dou
   s.liveHolds.push_back(hold);
   std::stable_sort(s.liveHolds.begin(), s.liveHolds.end(),
                    [](const engine::ReferenceHold& a, const engine::ReferenceHold& b) { return a.t < b.t; });
-  return done(std::string(hold.release ? "reference released" : "reference held") + " at t = " + seconds(hold.t),
+  return done(std::string(hold.release ? "reference released" : "reference held") + " at t = " + secondsText(hold.t),
               hold.t);
 }
 
 LiveResult Session::holdReference(const engine::Vec2& position, double theta, std::optional<double> at) {
+  // The same ranges as a hold in a file, checked now: a bad hold would fail a sample later.
+  const auto inRange = [](double v, const engine::limits::Range& r) { return std::isfinite(v) && v >= r.min && v <= r.max; };
+  if (!inRange(position.x(), engine::limits::kCoordinate) || !inRange(position.y(), engine::limits::kCoordinate) ||
+      !inRange(theta, engine::limits::kAngle)) {
+    return refused("cannot hold the reference at (" + formatNumber(position.x()) + ", " + formatNumber(position.y()) +
+                   "), theta " + formatNumber(theta) + ": the coordinates must be finite and within " +
+                   formatNumber(engine::limits::kCoordinate.max) + " m, theta within " +
+                   formatNumber(engine::limits::kAngle.max) + " rad");
+  }
   engine::ReferenceHold hold;
   hold.position = position;
   hold.theta = theta;

@@ -27,6 +27,12 @@ struct Bounds {
 };
 inline const Bounds kPositive{.above = 0.0};
 inline const Bounds kNonNegative{.atLeast = 0.0};
+/// A moment of a run, from its start (engine::limits::kTime).
+inline const Bounds kTime{.atLeast = 0.0, .atMost = engine::limits::kTime.max};
+/// A span of a run: longer than zero, no longer than any moment.
+inline const Bounds kTimeSpan{.above = 0.0, .atMost = engine::limits::kTime.max};
+/// A time relative to another moment of the run (before it when negative).
+inline const Bounds kRelativeTime{.atLeast = -engine::limits::kTime.max, .atMost = engine::limits::kTime.max};
 /// The bounds of one of the engine's physical ranges (physical_limits.hpp).
 Bounds within(const engine::limits::Range& range);
 

@@ -190,7 +190,7 @@ metric = "formation_error_m"
 max_below = 0.01
 from = -1
 )"),
-              "expect[0].from", 27, ">= 0");
+              "expect[0].from", 27, "between 0 and 1000000000");
   expectError(load(R"(
 [[expect]]
 metric = "formation_error_m"

@@ -212,7 +212,7 @@ targets = [4]
       "expected one of \"formation_error_m\", \"estimation_error_m\", \"estimation_error_rad\" "
       "or \"tracking_error_m\", got \"formation_eror_m\"; did you mean \"formation_error_m\"?");
   EXPECT_EQ(findDiagnostic(result, "recovery.threshold")->message, "must be > 0, got 0");
-  EXPECT_EQ(findDiagnostic(result, "recovery.hold")->message, "must be >= 0, got -1");
+  EXPECT_EQ(findDiagnostic(result, "recovery.hold")->message, "must be between 0 and 1000000000, got -1");
 }
 
 TEST(FaultsLoader, RecoveryDefaultsAndValues) {

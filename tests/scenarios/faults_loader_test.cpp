@@ -80,14 +80,14 @@ TEST(FaultsLoader, BadStartTimes) {
     const char* message;
   };
   const Expected expected[] = {
-      {"faults[0].at", 44, "must be >= 0, got -1"},
+      {"faults[0].at", 44, "must be between 0 and 1000000000, got -1"},
       {"faults[1].at.uniform", 49, "expected [low, high] with low <= high, got [20, 10]"},
       {"faults[2].at", 54,
        "expected seconds (a number) or { uniform = [low, high] }, got string \"soon\""},
       {"faults[3].at", 59, "missing required key `uniform`"},
       {"faults[3].at.unifrom", 59, "unknown key `unifrom`; did you mean `uniform`?"},
-      {"faults[4].duration", 65, "must be > 0, got 0"},
-      {"faults[5].at.uniform", 70, "low must be >= 0, got -2"},
+      {"faults[4].duration", 65, "must be > 0 and <= 1000000000, got 0"},
+      {"faults[5].at.uniform", 70, "low must be between 0 and 1000000000, got -2"},
   };
   ASSERT_EQ(result.diagnostics.size(), std::size(expected)) << dump(result);
   for (std::size_t i = 0; i < std::size(expected); ++i) {

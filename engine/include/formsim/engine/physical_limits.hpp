@@ -59,6 +59,9 @@ inline constexpr Range kGain{0.0, 1e6, true};         ///< 1/s: alpha, gamma, k_
 inline constexpr Range kSpeed{0.0, 1e3};              ///< m/s, the reference's speed
 inline constexpr Range kLength{1e-3, 1e6};            ///< m, a path's radius, width, height
 inline constexpr Range kPeriod{1e-3, 1e9};            ///< s, a figure eight's lap
+// Any moment or span of a run (a fault's start and length, a hold, an expectation's window):
+// about 32 years, so that a time in samples stays far inside an int64 at any period.
+inline constexpr Range kTime{0.0, 1e9};               ///< s
 
 // The safety layer ([control.safety]).
 inline constexpr Range kSafetyRadius{0.0, 100.0};     ///< m, a safety disc (0: the chassis's own)

@@ -9,6 +9,7 @@
 #include <formsim/engine/simulation_def.hpp>
 #include <formsim/engine/snapshot.hpp>
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -48,6 +49,11 @@ class Simulation {
   bool finished() const;           ///< the duration is over, or the run failed
   /// Set when a sample's state was not finite; the simulation then stays finished.
   const std::optional<SimulationFailure>& failure() const;
+  /// A flag read between physics steps, so that a stop (a signal) is seen within one step
+  /// even when a sample takes minutes. A sample it cuts short leaves the simulation
+  /// finished and mid-sample, never to go on (cutShort()); null, the default, reads none.
+  void setStopFlag(const std::atomic<bool>* stop);
+  bool cutShort() const;
 
   /// The record of the last sample (its metrics are at time sample * T before the steps).
   const SampleRecord& lastRecord() const;

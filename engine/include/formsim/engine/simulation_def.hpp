@@ -50,6 +50,13 @@ struct RobotDef {
   bool active = true;           ///< false: the robot is absent until a fault makes it join
 };
 
+/// A sample that no run reaches: past any time within limits::kTime, and small enough that
+/// a start plus a length in samples cannot overflow an int64.
+inline constexpr std::int64_t kNeverSample = std::int64_t{1} << 61;
+/// `seconds` in samples of `period`, rounded and saturated: 0 for any time before the start
+/// (NaN too), kNeverSample for any time too far off to count.
+std::int64_t samplesIn(double seconds, double period);
+
 struct SimulationDef {
   double duration = 60.0;          ///< s
   double physicsStep = 0.01;       ///< s, h
@@ -74,6 +81,8 @@ struct SimulationDef {
 
   double controllerPeriod() const { return physicsStep * stepsPerSample; }
   std::int64_t totalSamples() const;
+  /// The sample nearest `seconds` (samplesIn at this period).
+  std::int64_t sampleAt(double seconds) const;
 };
 
 /// Problems that make a definition unusable, one sentence each; empty when it is valid.

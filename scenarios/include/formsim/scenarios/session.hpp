@@ -102,6 +102,9 @@ class Session {
   bool runUntil(double t, const std::atomic<bool>* stop = nullptr);
   /// Steps to the end of the scenario's duration (or until `stop`).
   bool run(const std::atomic<bool>* stop = nullptr);
+  /// A flag the simulation reads between physics steps too (Simulation::setStopFlag): a
+  /// stop cuts a long sample short, and the session is then over, that sample unrecorded.
+  void setStopFlag(const std::atomic<bool>* stop);
   std::int64_t sample() const;  ///< controller samples done
   double time() const;          ///< s simulated: sample() * T
   double duration() const;      ///< s, the scenario's

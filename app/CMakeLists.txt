@@ -39,7 +39,6 @@ target_sources(formsim PRIVATE
   expectation_report.cpp
   junit_report.cpp
   pinned_digests.cpp
-  atomic_file.cpp
   sweep_report.cpp
   robustness_map.cpp
 )

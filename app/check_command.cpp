@@ -1,6 +1,6 @@
 // formsim check: runs scenarios (each for each seed, in parallel) and judges their
 // expectations; a table, JUnit XML, pinned digests, and an exit code for CI.
-#include "atomic_file.hpp"
+#include <formsim/scenarios/output_files.hpp>
 #include "check_rows.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -151,7 +151,7 @@ std::optional<int> updatePins(const std::string& path, const std::vector<CheckIt
     }
     updated[{item.scenario.name, seedOf(item)}] = PinnedDigest{item.report.digest, 0};
   }
-  if (!writeFileAtomically(path, pinnedDigestsText(updated, kRegenerateDigests), error)) {
+  if (!scenarios::writeFileAtomically(path, pinnedDigestsText(updated, kRegenerateDigests), error)) {
     std::cerr << "formsim check: " << error << "\n";
     return kExitFailure;
   }
@@ -176,7 +176,7 @@ bool writeJUnit(const CheckArguments& args, const std::vector<CheckItem>& items,
   // A sweep file ran nothing: it has no suite.
   std::erase_if(suites, [](const JUnitSuite& suite) { return suite.cases.empty(); });
   std::string error;
-  if (writeFileAtomically(args.junit, junitXml("formsim check", suites), error)) return true;
+  if (scenarios::writeFileAtomically(args.junit, junitXml("formsim check", suites), error)) return true;
   std::cerr << "formsim check: " << error << "\n";
   return false;
 }

@@ -15,9 +15,11 @@ namespace formsim::app {
 namespace {
 
 // Measured on the shipped scenarios (docs: README, Reliability): a timeseries row is
-// 230-260 bytes, a 1280x720 PNG frame of a run 0.25-0.45 bytes a pixel, an mp4 frame
-// about 0.01. The estimates take the high end, so that a refusal is never a close call.
-constexpr double kBytesPerRow = 300.0;
+// 396 (grid100) to 450 bytes (paper case 1, whose 4,801 rows are 2.16 MB), summary.json
+// about 800 bytes a robot, a 1280x720 PNG frame of a run 0.25-0.45 bytes a pixel, an mp4
+// frame about 0.01. The estimates take the high end, so that a refusal is never a close call.
+constexpr double kBytesPerRow = 500.0;
+constexpr double kSummaryBytesPerRobot = 1000.0;
 constexpr double kPngBytesPerPixel = 0.5;
 constexpr double kVideoBytesPerPixel = 0.02;
 
@@ -77,6 +79,7 @@ std::string checkDiskSpace(const scenarios::ScenarioDef& scenario, const RunPlan
                         (static_cast<double>(scenario.sim.totalSamples()) / scenario.output.recordEvery + 1.0);
     outputs.push_back({plan.outDir, rows * kBytesPerRow});
   }
+  outputs.push_back({plan.outDir, static_cast<double>(scenario.sim.robots.size()) * kSummaryBytesPerRobot});
   if (!plan.framesDir.empty()) outputs.push_back({plan.framesDir, frames * pixels * kPngBytesPerPixel});
   if (!plan.videoFile.empty()) {
     outputs.push_back({std::filesystem::path(plan.videoFile).parent_path().string(), frames * pixels * kVideoBytesPerPixel});

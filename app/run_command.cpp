@@ -11,6 +11,7 @@
 
 #include <formsim/scenarios/interrupt.hpp>
 #include <formsim/scenarios/output_files.hpp>
+#include <formsim/scenarios/output_targets.hpp>
 #include <formsim/scenarios/runner.hpp>
 
 #include <unistd.h>
@@ -75,7 +76,7 @@ std::optional<std::vector<std::string>> flagOverrides(const RunArguments& args, 
 std::string leftInFolder(const std::string& outDir) {
   std::error_code ec;
   if (std::filesystem::exists(std::filesystem::path(outDir) / "summary.json", ec))
-    return "this run wrote nothing; " + outDir + " still holds the outputs of an earlier run";
+    return "this run wrote nothing; " + scenarios::printable(outDir) + " still holds the outputs of an earlier run";
   return "no outputs were written";
 }
 
@@ -93,7 +94,7 @@ void printSummaryTable(const scenarios::ScenarioDef& scenario, const engine::Sim
   }
   printFaultLines(stdout, report.summaryJson);
   printExpectationLines(stdout, report.expectations);
-  if (!outDir.empty()) std::printf("  outputs in %s/ (summary.json, timeseries.csv, events.jsonl)\n", outDir.c_str());
+  if (!outDir.empty()) std::printf("  outputs in %s/ (summary.json, timeseries.csv, events.jsonl)\n", scenarios::printable(outDir).c_str());
 }
 
 #if FORMSIM_HAVE_RENDER
@@ -121,6 +122,29 @@ std::optional<RecordingRequest> recordingRequest(const RunArguments& args, const
   return request;
 }
 #endif
+
+// Where the run would write, against what it reads and against each other: nothing it
+// writes may destroy an input, another output, or anything formsim did not write.
+bool outputsAreSafe(const RunArguments& args, const scenarios::ScenarioDef& scenario, const std::string& outDir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(outDir, ec) && !fs::is_directory(outDir, ec)) {
+    std::cerr << "formsim run: --out " << scenarios::printable(outDir) << " exists and is not a folder\n";
+    return false;
+  }
+  std::vector<scenarios::OutputTarget> outputs;
+  for (const char* file : {"summary.json", "timeseries.csv", "events.jsonl"}) {
+    outputs.push_back({fs::path(outDir) / file, "--out", false, true});
+  }
+  if (!args.framesDir.empty()) outputs.push_back({args.framesDir, "--frames", true, args.overwrite});
+  if (!args.videoFile.empty()) outputs.push_back({args.videoFile, "--video", false, args.overwrite});
+  std::vector<std::string> inputs{scenario.sourcePath};
+  inputs.insert(inputs.end(), scenario.profiles.begin(), scenario.profiles.end());
+  const std::string problem = scenarios::checkOutputTargets(outputs, inputs);
+  if (problem.empty()) return true;
+  std::cerr << "formsim run: " << scenarios::printable(problem) << "; nothing was run\n";
+  return false;
+}
 
 // A failed expectation is a failed run: the outputs are written, and the exit code says so.
 int reportExpectations(const scenarios::RunReport& report) {
@@ -167,6 +191,7 @@ int runScenario(const RunArguments& args) {
 
   // The name is the scenario's to choose, the folder is not: one safe component of runs/.
   const std::string outDir = args.outDir.empty() ? "runs/" + scenarios::safePathComponent(scenario->name) : args.outDir;
+  if (!outputsAreSafe(args, *scenario, outDir)) return kExitBadInput;
   if (!withinBudget(*scenario, args, outDir, size, fps)) return kExitBadInput;
   scenarios::ScenarioRunner runner(*scenario);
   scenarios::RunOptions options;
@@ -213,12 +238,13 @@ int runScenario(const RunArguments& args) {
     if (!report.completed) {
       recording->abort();
     } else if (!recording->finish(error)) {
-      std::cerr << "formsim run: " << error << "; the run's other outputs are in " << outDir << "\n";
+      std::cerr << "formsim run: " << scenarios::printable(error) << "; the run's other outputs are in "
+                << scenarios::printable(outDir) << "\n";
       return kExitFailure;
     } else if (!args.quiet) {
       std::printf("  %lld frames%s%s%s%s\n", static_cast<long long>(recording->frames()),
-                  request->framesDir.empty() ? "" : " in ", request->framesDir.c_str(),
-                  request->videoFile.empty() ? "" : ", video ", request->videoFile.c_str());
+                  request->framesDir.empty() ? "" : " in ", scenarios::printable(request->framesDir).c_str(),
+                  request->videoFile.empty() ? "" : ", video ", scenarios::printable(request->videoFile).c_str());
     }
   }
 #endif

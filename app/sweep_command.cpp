@@ -1,6 +1,6 @@
 // formsim sweep: a parameter sweep (docs/sweeps.md) into DIR/results.csv and a robustness
 // map; resumable, shardable, and shards merge with --merge.
-#include "atomic_file.hpp"
+#include <formsim/scenarios/output_files.hpp>
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -147,8 +147,8 @@ bool writeMerged(const fs::path& out, const scenarios::ResultTable& merged, cons
                  std::string& error) {
   std::string csv = scenarios::csvLine(merged.header);
   for (const auto& row : merged.rows) csv += scenarios::csvLine(row);
-  return writeFileAtomically((out / "results.csv").string(), csv, error) &&
-         writeFileAtomically((out / "sweep.json").string(), scenarios::manifestJson(manifest), error);
+  return scenarios::writeFileAtomically((out / "results.csv").string(), csv, error) &&
+         scenarios::writeFileAtomically((out / "sweep.json").string(), scenarios::manifestJson(manifest), error);
 }
 
 int runMerge(const SweepArguments& args) {

@@ -1,6 +1,6 @@
 #include "sweep_report.hpp"
 
-#include "atomic_file.hpp"
+#include <formsim/scenarios/output_files.hpp>
 #include "robustness_map.hpp"
 
 #include <algorithm>
@@ -109,7 +109,7 @@ bool writeSweepReport(const fs::path& dir, const scenarios::SweepManifest& manif
                       const scenarios::ResultTable& results, bool quiet, std::string& error) {
   const scenarios::RobustnessCells cells = scenarios::robustnessCells(manifest, results);
   const fs::path csv = dir / "cells.csv";
-  if (!writeFileAtomically(csv.string(), scenarios::cellsCsv(cells), error)) return false;
+  if (!scenarios::writeFileAtomically(csv.string(), scenarios::cellsCsv(cells), error)) return false;
   if (!quiet) {
     printCellTable(cells);
     std::cout << "  cells: " << csv.string() << "\n";

@@ -22,6 +22,7 @@ add_library(formsim_scenarios STATIC
   src/loader.cpp
   src/interrupt.cpp
   src/input_file.cpp
+  src/toml_parse.cpp
 )
 add_library(formsim::scenarios ALIAS formsim_scenarios)
 set_target_properties(formsim_scenarios PROPERTIES EXPORT_NAME scenarios POSITION_INDEPENDENT_CODE ON)
@@ -38,6 +39,7 @@ target_sources(formsim_scenarios PRIVATE
   src/run_files.cpp
   src/csv.cpp
   src/output_files.cpp
+  src/output_targets.cpp
   src/summary.cpp
   src/summary_contacts.cpp
   src/runner.cpp

@@ -16,6 +16,7 @@ describes this package.
 from __future__ import annotations
 
 import math
+import numbers
 import os
 from typing import Any, Iterable, List, Mapping, Optional, Sequence, Union
 
@@ -113,6 +114,13 @@ def run(path: Path, out: Optional[Path] = None, overrides: Overrides = None) -> 
     return RunResult._from_core(raw)
 
 
+def _whole(name: str, value: Any, least: int) -> int:
+    """``value`` as an int of at least ``least``: 1.5, True or "3" are refused, not rounded."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or int(value) < least:
+        raise ValueError(f"{name}: expected a whole number >= {least}, got {value!r}")
+    return int(value)
+
+
 def check(paths: Union[Path, Sequence[Path]], seeds: Optional[Iterable[int]] = None, jobs: Optional[int] = None,
           overrides: Overrides = None) -> List[RunResult]:
     """Runs scenario files for each seed in parallel and judges their [[expect]] entries,
@@ -127,8 +135,8 @@ def check(paths: Union[Path, Sequence[Path]], seeds: Optional[Iterable[int]] = N
     """
     if isinstance(paths, (str, os.PathLike)):
         paths = [paths]
-    seed_list = None if seeds is None else [int(s) for s in seeds]
-    raw = _core._check([os.fspath(p) for p in paths], seed_list, 0 if jobs is None else int(jobs),
+    seed_list = None if seeds is None else [_whole("seeds", s, 0) for s in seeds]
+    raw = _core._check([os.fspath(p) for p in paths], seed_list, 0 if jobs is None else _whole("jobs", jobs, 1),
                        _override_strings(overrides))
     return [RunResult._from_core(r) for r in raw]
 

@@ -3,14 +3,14 @@
 #include <formsim/render/offscreen_context.hpp>
 #include <formsim/render/scene_drawer.hpp>
 
+#include <formsim/scenarios/output_files.hpp>
+
 #include "canvas_renderer.hpp"
 #include "vector_output.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
-#include <fstream>
+#include <vector>
 
 namespace formsim::render {
 namespace {
@@ -34,28 +34,26 @@ bool rasterise(const Canvas& canvas, Image& image, std::string& error) {
   return true;
 }
 
-bool writeFile(const std::filesystem::path& path, const Canvas& canvas, FigureFormat format,
-               std::string& error) {
+// The figure's file, whole, in memory: one figure is at most a few megabytes, and the
+// bytes then go through the one safe way formsim writes files.
+bool encode(const Canvas& canvas, FigureFormat format, std::string& out, std::string& error) {
   switch (format) {
     case FigureFormat::kPng: {
       Image image;
       PngOptions png;
       png.compressionLevel = 6;  // one figure, kept: worth a smaller file
-      return rasterise(canvas, image, error) && writePng(path, image, png, error);
-    }
-    case FigureFormat::kSvg: {
-      const std::string svg = svgDocument(canvas);
-      std::ofstream out(path, std::ios::binary);
-      out.write(svg.data(), static_cast<std::streamsize>(svg.size()));
-      out.close();
-      if (!out) {
-        error = "cannot write " + path.string();
+      std::vector<std::uint8_t> bytes;
+      if (!rasterise(canvas, image, error) || !encodePng(image.rgba, image.width, image.height, png, bytes, error)) {
         return false;
       }
+      out.assign(bytes.begin(), bytes.end());
       return true;
     }
+    case FigureFormat::kSvg:
+      out = svgDocument(canvas);
+      return true;
     case FigureFormat::kPdf:
-      return writePdf(canvas, path, error);
+      return pdfDocument(canvas, out, error);
   }
   return false;
 }
@@ -100,25 +98,9 @@ bool Figure::write(const std::filesystem::path& path, std::string& error) const 
     error = "cannot tell the format of " + path.string() + ": name it .png, .svg or .pdf";
     return false;
   }
-  if (const auto parent = path.parent_path(); !parent.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(parent, ec);
-  }
-  // The temporary name keeps the extension: some tools look at it.
-  const std::filesystem::path partial =
-      path.string() + ".partial-" + std::to_string(::getpid()) + path.extension().string();
-  std::error_code ec;
-  if (!writeFile(partial, canvas_, *format, error)) {
-    std::filesystem::remove(partial, ec);
-    return false;
-  }
-  std::filesystem::rename(partial, path, ec);
-  if (ec) {
-    error = "cannot rename " + partial.string() + " to " + path.string() + ": " + ec.message();
-    std::filesystem::remove(partial, ec);
-    return false;
-  }
-  return true;
+  std::string bytes;
+  if (!encode(canvas_, *format, bytes, error)) return false;
+  return scenarios::writeFileAtomically(path, bytes, error);
 }
 
 }  // namespace formsim::render

@@ -1,5 +1,8 @@
 #include <formsim/render/frame_writer.hpp>
 
+#include <formsim/scenarios/output_files.hpp>
+#include <formsim/scenarios/output_targets.hpp>
+
 #include "partial_lock.hpp"
 
 #include <unistd.h>
@@ -77,6 +80,12 @@ bool FrameWriter::open(const FrameWriterSettings& settings, std::string& error) 
   if (std::filesystem::exists(dir, ec) && !settings.overwrite) {
     error = "frames directory " + dir.string() +
             " already exists (choose another or allow overwriting)";
+    return false;
+  }
+  // Overwriting replaces a folder whole: only one that formsim wrote (its marker inside).
+  if (std::string problem = scenarios::checkOutputTargets({{dir, "frames directory", true, settings.overwrite}}, {});
+      !problem.empty()) {
+    error = problem;
     return false;
   }
   if (const auto parent = dir.parent_path(); !parent.empty()) {
@@ -211,6 +220,14 @@ bool FrameWriter::finish(std::string& error) {
   stopWorkers(false);
   if (!failure_.empty()) {
     error = failure_;
+    std::error_code ec;
+    std::filesystem::remove_all(partial_, ec);
+    return false;
+  }
+  // The marker says that formsim wrote this folder, so that --overwrite may replace it.
+  std::string markerError;
+  if (!scenarios::writeFileAtomically(partial_ / scenarios::kFramesMarker, "frames written by formsim\n", markerError)) {
+    error = markerError;
     std::error_code ec;
     std::filesystem::remove_all(partial_, ec);
     return false;

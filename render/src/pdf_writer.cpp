@@ -156,9 +156,16 @@ void drawItems(cairo_t* cr, const Canvas& canvas, const VectorScene& scene,
   }
 }
 
+// cairo hands the document over in pieces; they go to memory, and the caller writes the
+// whole through the one safe path for files.
+cairo_status_t appendPdfBytes(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
 }  // namespace
 
-bool writePdf(const Canvas& canvas, const std::filesystem::path& path, std::string& error) {
+bool pdfDocument(const Canvas& canvas, std::string& out, std::string& error) {
   const VectorScene scene = vectorScene(canvas);
   FontFaces faces;
   if (canvas.atlas() != nullptr && !canvas.textRuns().empty()) {
@@ -170,8 +177,9 @@ bool writePdf(const Canvas& canvas, const std::filesystem::path& path, std::stri
     }
   }
   constexpr double kPointsPerPixel = 0.75;  // 96 px to the inch
-  std::unique_ptr<cairo_surface_t, CairoDeleter> surface(cairo_pdf_surface_create(
-      path.c_str(), scene.width * kPointsPerPixel, scene.height * kPointsPerPixel));
+  out.clear();
+  std::unique_ptr<cairo_surface_t, CairoDeleter> surface(cairo_pdf_surface_create_for_stream(
+      appendPdfBytes, &out, scene.width * kPointsPerPixel, scene.height * kPointsPerPixel));
   std::unique_ptr<cairo_t, CairoDeleter> context(cairo_create(surface.get()));
   cairo_t* cr = context.get();
   cairo_scale(cr, kPointsPerPixel, kPointsPerPixel);
@@ -183,12 +191,12 @@ bool writePdf(const Canvas& canvas, const std::filesystem::path& path, std::stri
   context.reset();
   cairo_surface_finish(surface.get());
   if (drawn != CAIRO_STATUS_SUCCESS) {
-    error = "cannot draw " + path.string() + ": " + cairo_status_to_string(drawn);
+    error = std::string("cannot draw the PDF: ") + cairo_status_to_string(drawn);
     return false;
   }
   if (const cairo_status_t status = cairo_surface_status(surface.get());
       status != CAIRO_STATUS_SUCCESS) {
-    error = "cannot write " + path.string() + ": " + cairo_status_to_string(status);
+    error = std::string("cannot make the PDF: ") + cairo_status_to_string(status);
     return false;
   }
   return true;

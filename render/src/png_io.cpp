@@ -1,4 +1,5 @@
 #include <formsim/render/image.hpp>
+#include <formsim/scenarios/output_files.hpp>
 
 #include <png.h>
 #include <zlib.h>
@@ -129,17 +130,9 @@ bool writePng(const std::filesystem::path& path, const Image& image, const PngOp
   if (!encodePng(image.rgba, image.width, image.height, options, bytes, error)) {
     return false;
   }
-  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "wb"));
-  if (!file) {
-    error = "cannot create " + path.string() + ": " + std::strerror(errno);
-    return false;
-  }
-  if (std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size() ||
-      std::fflush(file.get()) != 0) {
-    error = "cannot write " + path.string() + ": " + std::strerror(errno);
-    return false;
-  }
-  return true;
+  // Whole or not at all, never through a link planted at a temporary name.
+  return scenarios::writeFileAtomically(
+      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), error);
 }
 
 bool readPng(const std::filesystem::path& path, Image& image, std::string& error) {

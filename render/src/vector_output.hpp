@@ -15,9 +15,9 @@ namespace formsim::render {
 /// <text> elements in DejaVu Sans anchored where the canvas put them.
 std::string svgDocument(const Canvas& canvas);
 
-/// Writes the canvas as a one-page PDF at 96 px to the inch (0.75 pt per px), with the
-/// canvas's font embedded and every glyph where the canvas laid it out. False with a
+/// The canvas as a one-page PDF at 96 px to the inch (0.75 pt per px), with the canvas's
+/// font embedded and every glyph where the canvas laid it out, in `out`. False with a
 /// message when cairo or the font fails.
-bool writePdf(const Canvas& canvas, const std::filesystem::path& path, std::string& error);
+bool pdfDocument(const Canvas& canvas, std::string& out, std::string& error);
 
 }  // namespace formsim::render

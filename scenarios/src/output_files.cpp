@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/random.h>
+#include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
 
@@ -59,12 +60,31 @@ bool isFormsimPartial(const std::string& name) {
 
 }  // namespace
 
+std::string nonRegularTarget(const fs::path& target) {
+  struct stat info{};
+  if (::lstat(target.c_str(), &info) != 0) return {};  // not there: created
+  const mode_t type = info.st_mode & S_IFMT;
+  const char* kind = type == S_IFDIR    ? "a directory"
+                     : type == S_IFCHR  ? "a character device"
+                     : type == S_IFBLK  ? "a block device"
+                     : type == S_IFIFO  ? "a FIFO"
+                     : type == S_IFSOCK ? "a socket"
+                                        : nullptr;
+  if (!kind) return {};  // a regular file, or a link (replaced, never followed)
+  return target.string() + " is " + kind + ", not a regular file: formsim writes only files, and replaces nothing else";
+}
+
 PartialFile::~PartialFile() { discard(); }
 
 bool PartialFile::open(const fs::path& target, std::string& error) {
   discard();
   target_ = target;
   error_.clear();
+  // Renaming over a device node (as root, /dev/null) would replace the node itself.
+  if (std::string problem = nonRegularTarget(target); !problem.empty()) {
+    error = std::move(problem);
+    return false;
+  }
   const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   for (int attempt = 0; attempt < 100; ++attempt) {
     partial_ = dir / ("." + target.filename().string() + std::string(kPartialTag) + randomSuffix());
@@ -152,7 +172,9 @@ std::optional<std::uintmax_t> freeBytes(const fs::path& path) {
   std::error_code ec;
   while (!fs::exists(probe, ec) && probe.has_parent_path() && probe != probe.parent_path()) probe = probe.parent_path();
   struct statvfs st {};
-  if (::statvfs(probe.c_str(), &st) != 0) return std::nullopt;
+  // A file system of no blocks (/proc, /sys) has no free space to tell: its writes fail,
+  // and say why, on their own.
+  if (::statvfs(probe.c_str(), &st) != 0 || st.f_blocks == 0) return std::nullopt;
   return static_cast<std::uintmax_t>(st.f_bavail) * st.f_frsize;
 }
 
@@ -166,6 +188,15 @@ std::string safePathComponent(std::string_view name) {
   if (out.empty()) return "_";
   if (out[0] == '.') out[0] = '_';  // no hidden files, no "." or ".."
   return out;
+}
+
+bool writeFileAtomically(const fs::path& target, std::string_view content, std::string& error) {
+  std::error_code ec;
+  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
+  PartialFile file;
+  if (!file.open(target, error)) return false;
+  file.write(content);
+  return file.commit(error);
 }
 
 }  // namespace formsim::scenarios

@@ -1,6 +1,7 @@
 // Running a sweep's points: lock the folder, resume from DIR/results.csv when it holds
 // this sweep's results, load every point, run them on worker threads, append one row per
 // finished run, and account for the call.
+#include <formsim/scenarios/output_files.hpp>
 #include <formsim/scenarios/loader.hpp>
 #include <formsim/scenarios/parallel_runs.hpp>
 #include <formsim/scenarios/run_outputs.hpp>
@@ -30,27 +31,6 @@ bool readWhole(const fs::path& path, std::string& out) {
   text << in.rdbuf();
   out = text.str();
   return true;
-}
-
-bool writeAtomically(const fs::path& path, const std::string& content, std::string& error) {
-  std::string hidden = ".";  // (built in steps: GCC 12 warns falsely about "." + string)
-  hidden += path.filename().string();
-  hidden += ".partial";
-  const fs::path partial = path.parent_path() / hidden;
-  std::FILE* file = std::fopen(partial.c_str(), "wb");
-  if (!file) {
-    error = "cannot write " + partial.string() + ": " + std::strerror(errno);
-    return false;
-  }
-  const bool ok = std::fwrite(content.data(), 1, content.size(), file) == content.size();
-  if (std::fclose(file) != 0 || !ok) {
-    error = "writing " + partial.string() + " failed";
-    return false;
-  }
-  std::error_code ec;
-  fs::rename(partial, path, ec);
-  if (ec) error = "cannot move " + partial.string() + " into place: " + ec.message();
-  return !ec;
 }
 
 bool appendLine(const fs::path& path, const std::string& line, std::string& error) {
@@ -308,7 +288,7 @@ SweepRunReport runSweep(const SweepDef& sweep, const SweepRunOptions& options) {
 
   Resume resume;
   if (!readResume(dir, sweep, manifest, header, resume, out)) return out;
-  if (!writeAtomically(dir / "sweep.json", manifestJson(manifest), out.error)) return out;
+  if (!writeFileAtomically(dir / "sweep.json", manifestJson(manifest), out.error)) return out;
   std::vector<Todo> todo;
   if (!loadTodo(sweep, options, resume, todo, out)) return out;
   const bool ran = runTodo(sweep, options, todo, header, expectationNames.size(), resume.writeHeader, out);

@@ -21,6 +21,18 @@ expect_code() {  # expect_code CODE command...
   fi
   [ "$got" -eq "$want" ] || { echo "  exit $got, wanted $want: $*"; sed 's/^/  | /' "$work/err" | head -8; return 1; }
 }
+# wait_for SECONDS CONDITION...: true as soon as the condition holds, false when it still
+# does not after that many seconds. For a state a check needs (a file written, a lock
+# held), never a fixed sleep: a loaded machine or the sanitizers make any guess too short.
+wait_for() {
+  local limit=$1 i; shift
+  for i in $(seq 1 $((limit * 50))); do
+    "$@" && return 0
+    sleep 0.02
+  done
+  echo "  still not so after $limit s: $*"
+  return 1
+}
 finish() {
   echo "$passes passed, $failures failed"
   [ "$failures" -eq 0 ]

@@ -76,6 +76,11 @@ if [ "$render" = render ]; then
   mkdir -p "$work/frames-there"
   check "existing frames" expect_code 2 "$formsim" run "$case1" --frames "$work/frames-there" --duration 1 --out "$work/x"
   check "the message names --overwrite" grep -q -- "already exists: choose another path, or pass --overwrite" "$work/err"
+  check "--overwrite: not a folder formsim wrote" expect_code 2 "$formsim" run "$case1" --frames "$work/frames-there" --overwrite \
+    --size 64x36 --duration 0.2 --out "$work/x" -q
+  check "--overwrite: says why" grep -q "is not a frames folder formsim wrote" "$work/err"
+  rmdir "$work/frames-there"
+  check "frames written" expect_code 0 "$formsim" run "$case1" --frames "$work/frames-there" --size 64x36 --duration 0.2 --out "$work/x" -q
   check "--overwrite replaces them" expect_code 0 "$formsim" run "$case1" --frames "$work/frames-there" --overwrite \
     --size 64x36 --duration 0.2 --out "$work/x" -q
   # Output folders get 0777 less the umask, as mkdir gives, not 0700.

@@ -86,6 +86,9 @@ if unshare -m true 2>/dev/null; then
   mkdir -p "$work/tmpfs"
   check "4 no room: refused" expect_code 2 unshare -m bash -c "mount -t tmpfs -o size=512k tmpfs \"$work/tmpfs\" && exec \"$formsim\" run \"$grid\" --out \"$work/tmpfs/run\""
   check "4 no room: said" has "the outputs need about .* MB and the file system of .* has 1 MB free"
+  # Paper case 1 writes 2.16 MB: a 2 MB disk is refused by the estimate, leaving nothing.
+  check "4 2 MB for 2.16 MB: refused" expect_code 2 unshare -m bash -c "mount -t tmpfs -o size=2m tmpfs \"$work/tmpfs\" && exec \"$formsim\" run \"$case1\" --out \"$work/tmpfs/o\""
+  check "4 2 MB for 2.16 MB: said" has "the outputs need about"
   # Room for the estimate at the start; once the run has begun writing (its output folder
   # has a file), another writer fills the disk. Waiting for the file, not for a fixed time,
   # keeps this right on a slow machine and under the sanitizers.
@@ -124,6 +127,8 @@ check "6 nothing raw printed" no_raw_escape
 printf '[simulation]\n"\\u001b[31mred" = 1\n' >"$work/esc-key.toml"
 check "6 escape in a key" expect_code 2 "$formsim" validate "$work/esc-key.toml"
 check "6 key printed escaped" no_raw_escape
+check "6 escape in --out" expect_code 0 "$formsim" run "$case1" --duration 0.2 --out "$work/esc$(printf '\033')[31m"
+check "6 --out printed escaped" no_raw_escape
 
 # 7. Temporary files never follow a planted symlink.
 mkdir -p "$work/sym"
@@ -154,16 +159,98 @@ check "9 check into stale partials" expect_code 0 "$formsim" check "$case1" --se
 check "9 check removed them" test -z "$(ls -A "$work/checked/paper-case1/seed-1" | grep partial)"
 check "9 check said" has "formsim check: removed .*seed-1/.summary.json.partial-Kk9876, left by a run that was killed"
 touch "$work/live/.events.jsonl.partial-LiVe12"
-flock "$work/live/.events.jsonl.partial-LiVe12" sleep 5 & holder=$!
-sleep 0.2
+# The holder keeps the lock until the check removes its marker file.
+flock "$work/live/.events.jsonl.partial-LiVe12" bash -c 'touch "$1"; while [ -e "$1" ]; do sleep 0.02; done' _ "$work/live-held" & holder=$!
+check "9 live partial locked" wait_for 30 test -e "$work/live-held"
 check "9 run beside a live run" expect_code 0 "$formsim" run "$case1" --duration 1 --out "$work/live" --quiet
 check "9 live partial kept" test -e "$work/live/.events.jsonl.partial-LiVe12"
-kill $holder 2>/dev/null; wait $holder 2>/dev/null
+rm -f "$work/live-held"; wait $holder 2>/dev/null
 check "9 earlier outputs" expect_code 0 "$formsim" run "$case1" --out "$work/other" --quiet
 "$formsim" run "$grid" --duration 600 --set limits.max_steps=100000000 --out "$work/other" >"$work/out" 2>"$work/err" & pid=$!
-catches_term $pid; sleep 0.3; kill -INT $pid; wait $pid; code=$?
+# The interruption has to come once the run is under way, so wait for its first partial
+# output (loading 100 robots under the sanitizers takes up to 0.6 s), not for a fixed time.
+partial_started() { compgen -G "$work/other/.timeseries.csv.partial-*" >/dev/null; }
+check "9 run under way" wait_for 60 partial_started
+kill -INT $pid; wait $pid; code=$?
 check "9 interrupted: 130 (got $code)" test $code -eq 130
 check "9 interrupted: truthful" has "this run wrote nothing; .*other still holds the outputs of an earlier run"
 check "9 interrupted: earlier outputs kept" grep -q paper-case1 "$work/other/summary.json"
+
+# 10. Shapes that drive toml++'s recursion are refused before it parses them, located;
+# an include graph is read once a file, within a count and a size.
+python3 -c "import sys; open(sys.argv[1], 'w').write('.'.join(['a'] * 50000) + ' = 1\n')" "$work/dotted.toml"
+python3 -c "import sys; open(sys.argv[1], 'w').write('x = ' + '[' * 20000 + ']' * 20000 + '\n')" "$work/nested.toml"
+for cmd in validate run graph check; do
+  check "10 dotted key: $cmd refuses" expect_code 2 "$formsim" $cmd "$work/dotted.toml"
+  check "10 dotted key: $cmd says where" has "dotted.toml:1:.*a dotted key of more than 64 parts"
+done
+check "10 nesting refused" expect_code 2 "$formsim" validate "$work/nested.toml"
+check "10 nesting said" has "nested.toml:1:.*nested deeper than 32"
+check "10 dotted --set key" expect_code 2 "$formsim" validate "$case1" --set "$(printf 'a.%.0s' $(seq 100))a=1"
+check "10 dotted --set key said" has "a key path of 101 parts"
+mkdir -p "$work/fan"
+for i in 1 2 3 4 5 6; do
+  { [ $i -lt 6 ] && { printf 'include = ['; for _ in $(seq 30); do printf '"p%d.toml", ' $((i + 1)); done; printf ']\n'; }
+    printf '[profile]\nname = "p%d"\n[world]\nfloor_friction = 0.%d\n' $i $i; } >"$work/fan/p$i.toml"
+done
+sed "1i include = \"p1.toml\"" "$case1" >"$work/fan/scenario.toml"
+check "10 include fan-out loads once a file" expect_code 0 timeout 60 "$formsim" validate "$work/fan/scenario.toml"
+for i in $(seq 70); do printf '[profile]\nname = "q%d"\n' $i >"$work/fan/q$i.toml"; done
+{ printf 'include = ['; for i in $(seq 70); do printf '"q%d.toml", ' $i; done; printf ']\n'; cat "$case1"; } >"$work/fan/many.toml"
+check "10 70 profiles refused" expect_code 2 "$formsim" validate "$work/fan/many.toml"
+check "10 70 profiles said" has "many.toml:1:.*more than 64 profiles in all"
+
+# 11. Times beyond any run are refused, located; sample counts saturate, never wrap.
+for set in 'faults.0.at=4.6e17' 'faults.0.duration=1e18' 'faults.0.at={uniform=[0,1e300]}'; do
+  check "11 refused: $set" expect_code 2 "$formsim" validate "$partition" --set "$set"
+  check "11 said: $set" has "must be .*1000000000"
+done
+
+# 12. A stop is seen between physics steps, not only between samples: one sample of
+# 1e6 physics steps of 100 robots takes far longer than the stop may.
+"$formsim" run "$grid" --set simulation.physics_step=0.0001 --set simulation.controller_period=100 --duration 200 \
+  --out "$work/long" >"$work/out" 2>"$work/err" & pid=$!
+long_started() { compgen -G "$work/long/.timeseries.csv.partial-*" >/dev/null; }
+check "12 long sample under way" wait_for 60 long_started
+kill -INT $pid
+stopped=1
+for _ in $(seq 1 250); do kill -0 $pid 2>/dev/null || { stopped=0; break; }; sleep 0.02; done
+check "12 stopped mid-sample (within 5 s; the sample takes 17 s)" test $stopped -eq 0
+kill -KILL $pid 2>/dev/null; wait $pid; code=$?
+check "12 interrupted: 130 (got $code)" test $code -eq 130
+check "12 nothing left" test -z "$(ls -A "$work/long" 2>/dev/null)"
+
+# 13. Outputs never destroy an input, another output, or what formsim did not write.
+mkdir -p "$work/keep/src"
+echo source >"$work/keep/src/main.cpp"
+cp "$case1" "$work/keep/in.toml"
+check "13 frames over a folder formsim did not write" expect_code 2 "$formsim" run "$case1" --duration 0.2 --out "$work/keep/o" --frames "$work/keep/src" --overwrite
+check "13 its files kept" test -f "$work/keep/src/main.cpp"
+check "13 said" has "is not a frames folder formsim wrote"
+check "13 video over the scenario" expect_code 2 "$formsim" run "$work/keep/in.toml" --duration 0.2 --out "$work/keep/o" --video "$work/keep/in.toml" --overwrite
+check "13 scenario kept" cmp -s "$case1" "$work/keep/in.toml"
+check "13 said input" has "an input of the run"
+check "13 frames = --out's parent" expect_code 2 "$formsim" run "$case1" --duration 0.2 --out "$work/keep/o" --frames "$work/keep"
+check "13 --out at a file: exit 2" expect_code 2 "$formsim" run "$case1" --duration 0.2 --out "$work/keep/src/main.cpp"
+check "13 --out at a file: kept" test "$(cat "$work/keep/src/main.cpp")" = source
+if mknod "$work/keep/null.png" c 1 3 2>/dev/null && mknod "$work/keep/null.xml" c 1 3 2>/dev/null; then
+  "$formsim" run "$case1" --duration 1 --out "$work/keep/run" --quiet
+  "$formsim" plot "$work/keep/run" --out "$work/keep/null.png" >"$work/out" 2>"$work/err"
+  check "13 plot --out a device: said" has "is a character device, not a regular file"
+  check "13 plot --out a device: kept" test -c "$work/keep/null.png"
+  "$formsim" check "$case1" --seeds 1..1 --junit "$work/keep/null.xml" >"$work/out" 2>"$work/err"
+  check "13 check --junit a device: kept" test -c "$work/keep/null.xml"
+else
+  echo "  (mknod is not allowed here: the device-node checks did not run)"
+fi
+# The figure's temporary name was the output's name and the pid: links planted at the
+# next few hundred pids' names must all be left as they are.
+"$formsim" run "$case1" --duration 1 --out "$work/keep/run2" --quiet
+echo precious >"$work/keep/target"
+next=$(sh -c 'echo $$')
+for p in $(seq "$next" $((next + 300))); do ln -s "$work/keep/target" "$work/keep/fig.png.partial-$p.png"; done
+check "13 plot beside planted links" expect_code 0 "$formsim" plot "$work/keep/run2" --out "$work/keep/fig.png"
+check "13 link target untouched" test "$(cat "$work/keep/target")" = precious
+check "13 figure is a file" test -f "$work/keep/fig.png" -a ! -L "$work/keep/fig.png"
 
 finish

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -294,7 +295,39 @@ TEST(Simulation, ValidateRefusesValuesThatWouldMakeBox2DAssert) {
   // A huge duration counts its samples without overflowing.
   SimulationDef huge = testscenes::paperCase1();
   huge.duration = 1e300;
-  EXPECT_EQ(huge.totalSamples(), std::numeric_limits<std::int64_t>::max());
+  EXPECT_EQ(huge.totalSamples(), kNeverSample);
+}
+
+// Seconds to samples saturates both ways: a time past any run is "never", not a wrap to a
+// negative start (4.6e17 s at 0.05 s was -9.2e18 samples), and a start plus a length of
+// "never" still fits an int64.
+TEST(Simulation, SampleCountsSaturateInsteadOfWrapping) {
+  EXPECT_EQ(samplesIn(1.0, 0.05), 20);
+  EXPECT_EQ(samplesIn(0.024, 0.05), 0);
+  EXPECT_EQ(samplesIn(0.025, 0.05), 1);  // halves round away from zero, as llround did
+  EXPECT_EQ(samplesIn(-3.0, 0.05), 0);
+  EXPECT_EQ(samplesIn(std::nan(""), 0.05), 0);
+  EXPECT_EQ(samplesIn(4.6e17, 0.05), kNeverSample);
+  EXPECT_EQ(samplesIn(1e308, 0.05), kNeverSample);
+  EXPECT_EQ(samplesIn(std::numeric_limits<double>::infinity(), 0.05), kNeverSample);
+  EXPECT_LT(kNeverSample, std::numeric_limits<std::int64_t>::max() / 2);  // a start plus a length fits
+}
+
+// A stop asked for while a sample's physics steps run ends that sample at the next step:
+// the simulation is then finished, the sample not counted, and it does not go on.
+TEST(Simulation, AStopCutsALongSampleShortAtAPhysicsStep) {
+  SimulationDef def = testscenes::paperCase1();
+  Simulation sim(def);
+  ASSERT_TRUE(sim.advance());
+  std::atomic<bool> stop{true};
+  sim.setStopFlag(&stop);
+  const std::int64_t steps = sim.step();
+  EXPECT_FALSE(sim.advance());
+  EXPECT_TRUE(sim.cutShort());
+  EXPECT_TRUE(sim.finished());
+  EXPECT_EQ(sim.sample(), 1);
+  EXPECT_EQ(sim.step(), steps) << "no physics step after the stop";
+  EXPECT_FALSE(sim.advance());
 }
 
 TEST(Simulation, NonFiniteStateStopsTheRunWithAnEvent) {

@@ -78,3 +78,25 @@ def test_a_run_that_stops_raises_and_a_check_reports_it(tmp_path):
     [result] = formsim.check([CASE1], overrides={"estimation.gamma": 1e6})
     assert not result.completed and not result.passed and "not a finite number" in result.error
     assert result.summary is None and result.expectations == []
+
+
+def test_seeds_and_jobs_must_be_whole_numbers():
+    # 1.5 used to run seed 1, and jobs=0 was taken for "one per core".
+    for seeds in ([1.5], [True], [-1], ["2"]):
+        with pytest.raises(ValueError, match="seeds: expected a whole number >= 0"):
+            formsim.check(CASE1, seeds=seeds)
+    for jobs in (0, -2, 1.5):
+        with pytest.raises(ValueError, match="jobs: expected a whole number >= 1"):
+            formsim.check(CASE1, seeds=[1], jobs=jobs)
+
+
+def test_a_live_change_at_a_time_no_run_has_is_refused_saying_so():
+    sim = formsim.load(CASE1)
+    with pytest.raises(formsim.ScenarioError, match="cannot hold the reference at \\(nan, 0\\)"):
+        sim.hold_reference((float("nan"), 0.0), 0.0)
+    with pytest.raises(formsim.ScenarioError, match="is not a time of the run"):
+        sim.inject({"kind": "robot_loss", "targets": [2]}, at=float("inf"))
+    with pytest.raises(formsim.ScenarioError, match="is not a time of the run"):
+        sim.inject({"kind": "robot_loss", "targets": [2]}, at=1e308)
+    sim.run(until=1e19)  # past the end: runs to the end, as any later time does
+    assert sim.t == pytest.approx(sim.duration)

@@ -22,7 +22,7 @@ def test_frames_are_those_of_a_recording(tmp_path, formsim_exe):
     drawn = []
     while sim.step():
         drawn.append(sim.frame(width=320, height=180))
-    recorded = sorted((tmp_path / "frames").iterdir())
+    recorded = sorted((tmp_path / "frames").glob("frame_*.png"))
     assert len(drawn) == len(recorded) == 40
     for k in (0, 17, 39):
         png = (image.imread(recorded[k])[..., :3] * 255).round().astype(np.uint8)

@@ -58,8 +58,10 @@ TEST(FrameWriterTest, WritesEveryFrameAsADecodablePngOfTheRequestedSize) {
   EXPECT_FALSE(std::filesystem::exists(settings.dir)) << "frames must not appear before finish()";
   ASSERT_TRUE(writer.finish(error)) << error;
 
-  const auto names = listing(settings.dir);
-  ASSERT_EQ(names.size(), 6u);
+  auto names = listing(settings.dir);
+  ASSERT_EQ(names.size(), 7u);
+  EXPECT_EQ(names.front(), ".formsim-frames") << "the marker that lets --overwrite replace the folder";
+  names.erase(names.begin());
   EXPECT_EQ(names.front(), "frame_000000.png");
   EXPECT_EQ(names.back(), "frame_000005.png");
   const int seeds[] = {1, 1, 2, 3, 3, 3};
@@ -105,15 +107,22 @@ TEST(FrameWriterTest, ExistingDirectoryFailsClearlyUnlessOverwriting) {
   EXPECT_FALSE(refused.open(into(dir), error));
   EXPECT_NE(error.find("already exists"), std::string::npos) << error;
 
-  FrameWriter writer;
+  // A folder formsim did not write is never replaced, even when overwriting.
+  FrameWriter notOurs;
   FrameWriterSettings settings = into(dir);
   settings.overwrite = true;
+  EXPECT_FALSE(notOurs.open(settings, error));
+  EXPECT_NE(error.find("is not a frames folder formsim wrote"), std::string::npos) << error;
+  EXPECT_TRUE(std::filesystem::exists(dir / "old.txt"));
+
+  std::ofstream(dir / ".formsim-frames") << "frames written by formsim\n";
+  FrameWriter writer;
   ASSERT_TRUE(writer.open(settings, error)) << error;
   ASSERT_TRUE(writer.push(std::make_shared<Image>(gradient(16, 16, 0)), 2, error)) << error;
   EXPECT_TRUE(std::filesystem::exists(dir / "old.txt"))
       << "the old frames stay until the new ones are done";
   ASSERT_TRUE(writer.finish(error)) << error;
-  EXPECT_EQ(listing(dir), (std::vector<std::string>{"frame_000000.png", "frame_000001.png"}));
+  EXPECT_EQ(listing(dir), (std::vector<std::string>{".formsim-frames", "frame_000000.png", "frame_000001.png"}));
   EXPECT_EQ(listing(scratch.path()), std::vector<std::string>{"frames"});
 }
 

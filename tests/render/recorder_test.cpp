@@ -48,6 +48,7 @@ TEST(RecorderTest, WritesOneFramePerTenthOfASimulatedSecond) {
   EXPECT_EQ(recorder.frames(), 16);  // t = 0, 0.1, ..., 1.5
   int files = 0;
   for (const auto& e : std::filesystem::directory_iterator(settings.framesDir)) {
+    if (e.path().extension() != ".png") continue;  // the folder's marker is not a frame
     ++files;
     if (e.path().filename() == "frame_000015.png") {
       Image image;

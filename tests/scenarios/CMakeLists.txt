@@ -15,4 +15,5 @@ formsim_add_test_binary(formsim_scenarios_tests
     limits_test.cpp
     read_safety_test.cpp
     session_threads_test.cpp
+    toml_parse_test.cpp
   LIBS formsim_scenarios)

@@ -1,6 +1,7 @@
 #include "core/live_run_saver.hpp"
 
 #include <formsim/scenarios/fault_writer.hpp>
+#include <formsim/scenarios/output_files.hpp>
 #include <formsim/scenarios/overrides.hpp>
 
 #include <toml++/toml.h>
@@ -204,28 +205,7 @@ bool saveLiveRun(const LiveSession& session, const std::filesystem::path& file,
                  std::string& error) {
   std::string text;
   if (!liveRunToml(session, text, error)) return false;
-  std::filesystem::path partial = file;
-  partial += ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      error = "cannot write " + partial.string();
-      return false;
-    }
-    out << text;
-    if (!out.flush()) {
-      error = "cannot write " + partial.string();
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(partial, file, ec);
-  if (ec) {
-    std::filesystem::remove(partial, ec);
-    error = "cannot rename to " + file.string();
-    return false;
-  }
-  return true;
+  return scenarios::writeFileAtomically(file, text, error);
 }
 
 }  // namespace formsim::play

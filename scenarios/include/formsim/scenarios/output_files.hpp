@@ -49,6 +49,14 @@ class PartialFile {
   std::string error_;
 };
 
+/// Writes `content` to `target` whole or not at all through a PartialFile, creating the
+/// directory it is in: the one way formsim writes a file. False with `error` set.
+bool writeFileAtomically(const std::filesystem::path& target, std::string_view content, std::string& error);
+
+/// Why `target` cannot be written: it exists and is a directory, a device, a FIFO or a
+/// socket (which a rename would replace). Empty when it is absent, a file or a link.
+std::string nonRegularTarget(const std::filesystem::path& target);
+
 /// Removes the temporary files of runs that died in `dir` (a formsim partial that no live
 /// process holds locked, and the fixed names older formsim used) and returns their paths.
 /// A live run's partials are left alone.

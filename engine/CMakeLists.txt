@@ -37,6 +37,11 @@ add_library(formsim_engine STATIC
   src/motor_model.cpp
   src/robot_parallel.cpp
   src/thread_crew.cpp
+  src/scheme_registry.cpp
+  src/scheme_step.cpp
+  src/schemes/sorensen_ren.cpp
+  src/schemes/leader_follower.cpp
+  src/schemes/reference_broadcast.cpp
 )
 if(FORMSIM_QUIET_BOX2D_TIMERS)
   target_sources(formsim_engine PRIVATE src/quiet_box2d_timers.cpp)

@@ -19,6 +19,7 @@ add_library(formsim_scenarios STATIC
   src/read_formation.cpp
   src/read_team.cpp
   src/read_graphs.cpp
+  src/read_scheme.cpp
   src/loader.cpp
   src/interrupt.cpp
   src/input_file.cpp

@@ -58,14 +58,75 @@ RobotMessage& CommunicationLayer::outgoing(std::int64_t sample, int robot) {
   return m;
 }
 
+void CommunicationLayer::carryPayloads(std::array<int, 2> sizes, std::array<std::vector<double>, 2> initial) {
+  const std::size_t robots = initial_.size();
+  const std::array<std::size_t, 2> edges{estimation_.sender.size(), control_.sender.size()};
+  const std::array<const std::vector<int>*, 2> senders{&estimation_.sender, &control_.sender};
+  for (std::size_t g = 0; g < 2; ++g) {
+    PayloadChannel& channel = payloads_[g];
+    const auto size = static_cast<std::size_t>(sizes[g]);
+    channel.size = sizes[g];
+    channel.initial = std::move(initial[g]);
+    channel.initial.resize(robots * size, 0.0);
+    channel.history.assign(history_.size() * robots * size, 0.0);
+    for (std::size_t slot = 0; slot < history_.size(); ++slot)
+      std::copy(channel.initial.begin(), channel.initial.end(), channel.history.begin() + static_cast<std::ptrdiff_t>(slot * robots * size));
+    // Before sample 0 every robot holds its neighbours' initial messages, as for the paper's.
+    channel.inbox.assign(edges[g] * size, 0.0);
+    for (std::size_t e = 0; e < edges[g]; ++e) {
+      const auto from = static_cast<std::size_t>((*senders[g])[e]);
+      std::copy_n(channel.initial.begin() + static_cast<std::ptrdiff_t>(from * size), size,
+                  channel.inbox.begin() + static_cast<std::ptrdiff_t>(e * size));
+    }
+  }
+}
+
+std::span<double> CommunicationLayer::outgoingPayload(int g, std::int64_t sample, int robot) {
+  PayloadChannel& channel = payloads_[static_cast<std::size_t>(g)];
+  const auto size = static_cast<std::size_t>(channel.size);
+  const auto slot = static_cast<std::size_t>(sample % static_cast<std::int64_t>(history_.size()));
+  return std::span(channel.history).subspan((slot * initial_.size() + static_cast<std::size_t>(robot)) * size, size);
+}
+
+std::span<const double> CommunicationLayer::sentPayload(const PayloadChannel& channel, int robot,
+                                                        std::int64_t stamp) const {
+  const auto size = static_cast<std::size_t>(channel.size);
+  if (stamp < 0) return std::span(channel.initial).subspan(static_cast<std::size_t>(robot) * size, size);
+  const auto slot = static_cast<std::size_t>(stamp % static_cast<std::int64_t>(history_.size()));
+  return std::span(channel.history).subspan((slot * initial_.size() + static_cast<std::size_t>(robot)) * size, size);
+}
+
+std::span<const double> CommunicationLayer::inboxPayloads(int g, int robot) const {
+  const PayloadChannel& channel = payloads_[static_cast<std::size_t>(g)];
+  const auto [first, last] = g == 0 ? edgesOf(estimation_, robot) : edgesOf(control_, robot);
+  const auto size = static_cast<std::size_t>(channel.size);
+  return std::span(channel.inbox).subspan(first * size, (last - first) * size);
+}
+
 void CommunicationLayer::growHistory(int history) {
   const auto oldSize = static_cast<std::int64_t>(history_.size());
   if (history <= oldSize) return;
   std::vector<std::vector<RobotMessage>> grown(static_cast<std::size_t>(history), initial_);
+  std::array<std::vector<double>, 2> grownPayloads;
+  const std::size_t robots = initial_.size();
+  for (std::size_t g = 0; g < 2; ++g) {
+    const PayloadChannel& channel = payloads_[g];
+    grownPayloads[g].resize(static_cast<std::size_t>(history) * robots * static_cast<std::size_t>(channel.size));
+    for (std::int64_t slot = 0; slot < history; ++slot)
+      std::copy(channel.initial.begin(), channel.initial.end(),
+                grownPayloads[g].begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(slot) * channel.initial.size()));
+  }
   const std::int64_t oldest = std::max<std::int64_t>(firstKept_, lastSent_ - oldSize + 1);
-  for (std::int64_t stamp = std::max<std::int64_t>(oldest, 0); stamp <= lastSent_; ++stamp)
+  for (std::int64_t stamp = std::max<std::int64_t>(oldest, 0); stamp <= lastSent_; ++stamp) {
     grown[static_cast<std::size_t>(stamp % history)] = history_[static_cast<std::size_t>(stamp % oldSize)];
+    for (std::size_t g = 0; g < 2; ++g) {
+      const std::size_t row = robots * static_cast<std::size_t>(payloads_[g].size);
+      std::copy_n(payloads_[g].history.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(stamp % oldSize) * row), row,
+                  grownPayloads[g].begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(stamp % history) * row));
+    }
+  }
   history_ = std::move(grown);
+  for (std::size_t g = 0; g < 2; ++g) payloads_[g].history = std::move(grownPayloads[g]);
   firstKept_ = oldest;
 }
 
@@ -76,7 +137,7 @@ const RobotMessage& CommunicationLayer::sentMessage(int robot, std::int64_t stam
 
 template <typename Message>
 void CommunicationLayer::deliverTable(std::int64_t sample, LinkTable<Message>& table, std::span<const LinkSeam> links,
-                                      const Seams& seams, int receiver) {
+                                      const Seams& seams, int receiver, PayloadChannel& payload) {
   const std::int64_t oldestKept =
       std::max(firstKept_, lastSent_ - static_cast<std::int64_t>(history_.size()) + 1);
   const auto [first, last] = edgesOf(table, receiver);
@@ -96,6 +157,10 @@ void CommunicationLayer::deliverTable(std::int64_t sample, LinkTable<Message>& t
     if (message.sentAt <= inbox.message.sentAt && !link.reorder && sample > 0) continue;
     inbox.message = Message::of(message);
     inbox.fresh = true;
+    if (payload.size > 0) {
+      const std::span<const double> sent = sentPayload(payload, sender, stamp < 0 ? -1 : stamp);
+      std::copy(sent.begin(), sent.end(), payload.inbox.begin() + static_cast<std::ptrdiff_t>(e * static_cast<std::size_t>(payload.size)));
+    }
   }
 }
 
@@ -104,8 +169,8 @@ void CommunicationLayer::deliver(std::int64_t sample, const Seams& seams) {
 }
 
 void CommunicationLayer::deliverTo(int receiver, std::int64_t sample, const Seams& seams) {
-  deliverTable(sample, estimation_, seams.estimationLinks, seams, receiver);
-  deliverTable(sample, control_, seams.controlLinks, seams, receiver);
+  deliverTable(sample, estimation_, seams.estimationLinks, seams, receiver, payloads_[0]);
+  deliverTable(sample, control_, seams.controlLinks, seams, receiver, payloads_[1]);
 }
 
 std::span<const EstimationInbox> CommunicationLayer::estimationInboxes(int robot) const {

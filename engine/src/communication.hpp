@@ -8,6 +8,7 @@
 #include <formsim/engine/graph.hpp>
 #include <formsim/engine/seams.hpp>
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -49,6 +50,16 @@ struct InboxOf {
 using EstimationInbox = InboxOf<EstimateMessage>;
 using ControlInbox = InboxOf<ErrorMessage>;
 
+/// A scheme's messages on one graph (scheme.hpp): `size` doubles each, kept beside the
+/// stamps of the history and copied into a link's inbox when the link delivers. Empty for
+/// the paper's scheme, whose messages are the RobotMessage fields.
+struct PayloadChannel {
+  int size = 0;
+  std::vector<double> initial;  // [robot * size]
+  std::vector<double> history;  // [(stamp % history) * robots + robot) * size]
+  std::vector<double> inbox;    // [edge * size], in the link table's edge order
+};
+
 class CommunicationLayer {
  public:
   CommunicationLayer() = default;
@@ -67,6 +78,15 @@ class CommunicationLayer {
   /// deliver() for robot `receiver`'s in-links only: robots' deliveries touch nothing in
   /// common, so they may run on different threads.
   void deliverTo(int receiver, std::int64_t sample, const Seams& seams);
+
+  /// Gives the messages of a scheme of its own `sizes` doubles on each graph, and each
+  /// robot's message before sample 0 (`initial[g]`: robots x size doubles).
+  void carryPayloads(std::array<int, 2> sizes, std::array<std::vector<double>, 2> initial);
+  /// Where robot `robot`'s message on graph `g` sent at the end of `sample` is kept.
+  std::span<double> outgoingPayload(int g, std::int64_t sample, int robot);
+  /// The payloads robot i's in-edges on graph `g` last delivered, in inEdges(i) order.
+  std::span<const double> inboxPayloads(int g, int robot) const;
+  int payloadSize(int g) const { return payloads_[static_cast<std::size_t>(g)].size; }
 
   /// Keeps at least `history` samples of sent messages from now on (a comm_delay added
   /// while running). Messages sent before the call stay as old as the history held then:
@@ -95,7 +115,9 @@ class CommunicationLayer {
   const RobotMessage& sentMessage(int robot, std::int64_t stamp) const;
   template <typename Message>
   void deliverTable(std::int64_t sample, LinkTable<Message>& table, std::span<const LinkSeam> links,
-                    const Seams& seams, int receiver);
+                    const Seams& seams, int receiver, PayloadChannel& payload);
+  std::span<const double> sentPayload(const PayloadChannel& channel, int robot, std::int64_t stamp) const;
+  int robotCount() const { return static_cast<int>(initial_.size()); }
   template <typename Message>
   static LinkTable<Message> makeTable(const Digraph& graph, const std::vector<RobotMessage>& initial);
 
@@ -105,6 +127,7 @@ class CommunicationLayer {
   std::vector<std::vector<RobotMessage>> history_;  // [stamp % history][robot]
   std::int64_t lastSent_ = -1;
   std::int64_t firstKept_ = 0;  // the oldest stamp the history holds (it grew since)
+  std::array<PayloadChannel, 2> payloads_;  // estimation, control
 };
 
 }  // namespace formsim::engine

@@ -84,6 +84,7 @@ Simulation::Simulation(SimulationDef def) : state_(std::make_unique<State>(std::
   if (s.def.safety.enabled) s.safety.emplace(s.def.safety, s.def.world, s.def.robots);
   s.record.safetyLayer = s.def.safety.enabled;
   s.communication = CommunicationLayer(s.def.estimationGraph, s.def.controlGraph, initial, s.def.messageHistory);
+  if (s.def.scheme) s.startScheme();
   s.isolatedNow.assign(static_cast<std::size_t>(n), 0);
   s.leaders.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) s.leaders[static_cast<std::size_t>(i)] = s.robots[i].role == Role::kLeader;
@@ -231,6 +232,10 @@ void Simulation::State::estimateRobot(std::size_t i, const ReferenceSample& robo
     r.xidot.setZero();
     return;
   }
+  if (scheme) {
+    stepScheme(i, robotReference);
+    return;
+  }
   // Scratch of the thread that runs this robot, reused so the step allocates nothing.
   thread_local std::vector<NeighbourEstimate> neighbourEstimates;
   neighbourEstimates.clear();
@@ -288,6 +293,10 @@ void Simulation::State::controlRobot(std::size_t i) {
     return;
   }
   if (seam.motion == Motion::kFrozen || !seam.computes) return;  // keeps its last set points
+  if (scheme) {
+    driveScheme(i);
+    return;
+  }
   thread_local std::vector<NeighbourError> neighbourErrors;  // as neighbourEstimates
   neighbourErrors.clear();
   const auto inboxes = communication.controlInboxes(static_cast<int>(i));
@@ -336,6 +345,10 @@ void Simulation::State::broadcast() {
 }
 
 void Simulation::State::fillOutbox(std::size_t i) {
+  if (scheme) {
+    sendScheme(i);
+    return;
+  }
   RobotRuntime& r = robots[i];
   const RobotSeam& seam = seams.robots[i];
   if (seam.present && seam.computes) r.xi = integrateEstimate(r.xi, r.xidot, period());

@@ -1,5 +1,6 @@
 #include <formsim/engine/physical_limits.hpp>
 #include <formsim/engine/simulation_def.hpp>
+#include <formsim/engine/scheme.hpp>
 
 #include <cmath>
 #include <limits>
@@ -112,6 +113,21 @@ std::vector<std::string> validate(const SimulationDef& def) {
   auto require = [&problems](bool ok, const std::string& message) {
     if (!ok) problems.push_back(message);
   };
+  if (def.scheme) {
+    const MessageLayout layout = def.scheme->layout();
+    const auto fits = [](int size) { return size >= 0 && size <= kMaxSchemeMessage; };
+    require(fits(layout.estimationSize) && fits(layout.controlSize) && def.scheme->stateSize() >= 0 &&
+                def.scheme->stateSize() <= kMaxSchemeState,
+            "scheme " + def.schemeName + ": messages of 0 to " + std::to_string(kMaxSchemeMessage) +
+                " doubles and a state of 0 to " + std::to_string(kMaxSchemeState) + " are allowed");
+    require(layout.estimateField < 0 || layout.estimateField + 3 <= layout.size(layout.estimateGraph),
+            "scheme " + def.schemeName + ": its estimate field lies outside its message");
+    // Robots on their own clocks deliver messages in continuous time, which carries the
+    // paper's messages only so far.
+    require(!def.execution.onRobotClocks(),
+            "scheme " + def.schemeName + " runs on the lock-step sample only: [execution] robot clocks are for the "
+            "default scheme, sorensen_ren");
+  }
   require(def.duration > 0.0 && def.duration / def.physicsStep <= limits::kMaxSteps,
           "duration must be > 0 s and at most " + std::to_string(static_cast<long long>(limits::kMaxSteps)) +
               " physics steps");

@@ -21,6 +21,8 @@
 #include "robot_parallel.hpp"
 #include "safety_filter.hpp"
 
+#include <formsim/engine/scheme.hpp>
+
 #include <formsim/engine/metrics.hpp>
 #include <formsim/engine/random.hpp>
 #include <formsim/engine/simulation.hpp>
@@ -91,6 +93,14 @@ struct RecordRow {
   double estimationError = 0.0, estimationErrorRad = 0.0, trackingError = 0.0;
   bool alive = false;
   bool finite = true;  // every recorded value of a robot in the world is finite
+};
+
+// What a scheme's step decided for its robot (scheme.hpp), kept apart from RobotRuntime so
+// that the built-in scheme's state keeps its layout.
+struct SchemeDecision {
+  CommandMode mode = CommandMode::kHandPoint;
+  Vec2 command{0.0, 0.0};
+  Vec2 desiredPoint{0.0, 0.0};
 };
 
 struct FormationPair {
@@ -230,6 +240,23 @@ struct Simulation::State {
   void senseForSafety();
   /// Robot i's command u_i after the safety layer.
   Vec2 filterCommand(std::size_t i, const Vec2& nominal);
+
+  // scheme_step.cpp: a scheme of its own (def.scheme). Null for the paper's scheme.
+  const Scheme* scheme = nullptr;
+  MessageLayout layout;
+  int schemeStateSize = 0;
+  std::vector<double> schemeState;      // [robot * schemeStateSize]
+  std::vector<double> pendingMessages;  // [robot * (estimation + control size)]: its last step's
+  std::vector<SchemeDecision> decisions;
+  /// Each robot's initial state, estimate and first messages.
+  void startScheme();
+  /// Robot i's scheme step: its estimate, its command and the messages it sends.
+  void stepScheme(std::size_t i, const ReferenceSample& reference);
+  /// Robot i's wheels from its scheme's command (through the safety layer when it is on).
+  void driveScheme(std::size_t i);
+  /// What robot i's last step sent, stamped for this sample, falsified where a byzantine
+  /// fault says so.
+  void sendScheme(std::size_t i);
 
   // robot_clock_step.cpp
   void startRobotClocks();

@@ -194,6 +194,7 @@ ScenarioDef readScenario(toml::table& root, const std::string& sourceName,
   control.choice(
       "pose", sim.pose,
       {{"odometry", engine::PoseSource::kOdometry}, {"truth", engine::PoseSource::kTruth}});
+  readScheme(control, sim);
 
   const Team team = readTeam(top, TeamContext{&types, alpha, referenceStart(sim.trajectory, trajectoryValid),
                                               sim.seed, def.limits.maxRobots});

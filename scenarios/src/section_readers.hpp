@@ -33,6 +33,9 @@ void readLimits(TableReader& table, LimitsDef& out);
 std::string aboveLimit(const std::string& what, const std::string& limitKey, std::int64_t limit,
                        double cap);
 
+/// [control] scheme and [control.params]: the scheme by its registered name, and the
+/// parameters it declares, each checked against its range (scheme_registry.hpp).
+void readScheme(TableReader& control, engine::SimulationDef& out);
 /// [simulation]: times, steps and seed. Warns when the controller period is not a whole
 /// number of physics steps, and rounds it. The run's physics steps must be within
 /// `bounds.maxSteps`.

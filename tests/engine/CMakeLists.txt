@@ -24,4 +24,5 @@ formsim_add_test_binary(formsim_engine_tests
     robot_clock_step_test.cpp
     robot_parallel_test.cpp
     thread_crew_test.cpp
+    scheme_test.cpp
   LIBS formsim_engine formsim_engine_internals)

@@ -11,6 +11,7 @@
 #include <formsim/engine/world_def.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,8 @@ inline constexpr std::int64_t kNeverSample = std::int64_t{1} << 61;
 /// (NaN too), kNeverSample for any time too far off to count.
 std::int64_t samplesIn(double seconds, double period);
 
+class Scheme;
+
 struct SimulationDef {
   double duration = 60.0;          ///< s
   double physicsStep = 0.01;       ///< s, h
@@ -78,6 +81,10 @@ struct SimulationDef {
   ExecutionDef execution;          ///< how each robot runs in real time (spec section 7)
   int threads = 1;                 ///< threads for the per-robot work of a step; Box2D's
                                    ///< step stays on one. Results are the same for any count
+  /// The scheme every robot runs (scheme.hpp), by name; null `scheme` is the default,
+  /// the paper's, which the engine runs by its own code.
+  std::string schemeName = "sorensen_ren";
+  std::shared_ptr<const Scheme> scheme;
 
   double controllerPeriod() const { return physicsStep * stepsPerSample; }
   std::int64_t totalSamples() const;

@@ -222,6 +222,11 @@ int runScenario(const RunArguments& args) {
   options.warnings = warnings;
   ProgressLine progress(scenario->name, std::cerr, isatty(STDERR_FILENO) != 0);
   if (!args.quiet) options.progress = [&progress](const scenarios::RunProgress& p) { progress.update(p); };
+  if (!args.noWarnings) {
+    options.notice = [&scenario](const std::string& notice) {
+      std::cerr << scenarios::printable(scenario->sourcePath) << ": warning: " << notice << "\n";
+    };
+  }
   const scenarios::RunReport report = runner.run(options);
   reportRemovedPartials("run", report.removedStalePartials);
 #if FORMSIM_HAVE_RENDER

@@ -38,6 +38,9 @@ RunReport ScenarioRunner::run(const RunOptions& options) {
       break;
     }
     session.step();
+    if (options.notice) {
+      for (const std::string& notice : session.takeNotices()) options.notice(notice);
+    }
     if (session.simulation().cutShort()) {
       report.error = "interrupted";
       break;

@@ -78,6 +78,7 @@ void Session::State::afterSample() {
     record(std::move(event));
   }
   for (const engine::SimEvent& e : sim.takeEvents()) {
+    if (e.kind == engine::EventKind::kTopology) noteTopology(e);
     SessionEvent event;
     event.sample = e.sample;
     event.t = e.t;
@@ -97,6 +98,34 @@ void Session::State::afterSample() {
     digest.add(rows);
     if (outputs) outputs->writeRows(rows);
   }
+}
+
+void Session::State::noteTopology(const engine::SimEvent& e) {
+  // The radius is that of the paper's sampled estimator (eq. 3) on the graphs now in
+  // effect; it says nothing of another scheme's. Above 1 its estimates grow without bound,
+  // exponentially, from any error not exactly zero. At 1 (robots cut off from every
+  // leader) they drift instead, which the spanning-tree verdict of the same event says.
+  constexpr double kUnstable = 1.0 + 1e-6;
+  if (sim.def().scheme) return;
+  if (e.estimatorSpectralRadius < kUnstable) {
+    divergence.reset();
+    return;
+  }
+  const double errorNow = sim.sample() > 0 ? sim.lastRecord().team.estimationError : 0.0;
+  divergence = Divergence{e.t, e.estimatorSpectralRadius, errorNow};
+  if (e.sample == 0) return;  // the scenario's own graphs: the loader warned already
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "t = %.6g s: the estimation graph in effect now makes the sampled estimator diverge (spectral "
+                "radius %.4g >= 1, gamma T = %.4g): the estimates will grow without bound",
+                e.t, e.estimatorSpectralRadius, sim.def().gamma * sim.def().controllerPeriod());
+  notices.emplace_back(text);
+}
+
+std::vector<std::string> Session::takeNotices() {
+  std::vector<std::string> out;
+  out.swap(state_->notices);
+  return out;
 }
 
 Session::Session(ScenarioDef scenario, SessionOptions options)
@@ -176,7 +205,7 @@ std::vector<ExpectationResult> Session::expectations() const {
 
 std::string Session::summaryJson() const {
   const State& s = *state_;
-  RunFacts facts{s.wallSeconds, digest(), {}, expectations()};
+  RunFacts facts{s.wallSeconds, s.divergence, digest(), {}, expectations()};
   for (const faults::ScheduledFault& f : s.scheduler.schedule()) {
     if (f.cancelled()) continue;
     facts.faults.push_back({&f, s.scheduler.targetNames(f), s.outcomeOf(f)});

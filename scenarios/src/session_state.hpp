@@ -6,6 +6,7 @@
 #include <formsim/faults/recovery.hpp>
 #include <formsim/scenarios/run_outputs.hpp>
 #include <formsim/scenarios/session.hpp>
+#include <formsim/scenarios/summary.hpp>
 
 #include <string>
 #include <vector>
@@ -46,6 +47,12 @@ struct Session::State {
   std::vector<std::size_t> endedFileFaults;
   std::vector<engine::ReferenceHold> liveHolds;
   int roleChanges = 0;  // numbers the ids of setRole's faults
+
+  // The estimator made unstable by a topology change still in effect (summary.json's
+  // "diverged"), and the warnings said of it not yet taken (Session::takeNotices).
+  std::optional<Divergence> divergence;
+  std::vector<std::string> notices;
+  void noteTopology(const engine::SimEvent& e);
 };
 
 }  // namespace formsim::scenarios

@@ -27,6 +27,18 @@ std::string summaryJson(const ScenarioDef& scenario, const engine::Simulation& s
   j["steps"] = sim.step();
   j["samples"] = sim.sample();
   j["robots"] = def.robots.size();
+  j["scheme"] = def.schemeName;
+  // Diverged: a topology change left graphs on which the estimator is unstable, and the
+  // estimates grew from then on.
+  const double errorAtEnd = sim.lastRecord().team.estimationError;
+  const bool diverged = facts.divergence && errorAtEnd > facts.divergence->estimationErrorThen;
+  j["diverged"] = diverged;
+  if (diverged) {
+    j["divergence"] = {{"t", facts.divergence->t},
+                       {"spectral_radius", facts.divergence->spectralRadius},
+                       {"estimation_error_then_m", facts.divergence->estimationErrorThen},
+                       {"estimation_error_end_m", errorAtEnd}};
+  }
   j["wall_time_s"] = facts.wallSeconds;
   j["realtime_factor"] = facts.wallSeconds > 0 ? sim.time() / facts.wallSeconds : 0.0;
   j["digest"] = facts.digest;

@@ -16,3 +16,12 @@ if(FORMSIM_BUILD_APP)
                  MPLBACKEND=Agg)
   endif()
 endif()
+
+# docs/schemes.md's comparison table is what scripts/compare_schemes.py's runs give.
+if(FORMSIM_BUILD_APP)
+  find_program(FORMSIM_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  add_test(NAME docs/schemes_table
+           COMMAND ${FORMSIM_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/compare_schemes.py $<TARGET_FILE:formsim>
+                   --check --no-figure)
+  set_tests_properties(docs/schemes_table PROPERTIES TIMEOUT 600)
+endif()

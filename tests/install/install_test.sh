@@ -45,4 +45,16 @@ scripted=$("$prefix/bin/formsim" run "$case1" --quiet --no-warnings --digest --o
              --set 'faults=[{id = "lost", kind = "robot_loss", at = 20.0, targets = [2], mode = "halt"}]' || true)
 echo "$embedded" | grep -Eq "^paper-case1: 1200 samples, formation error [0-9.]+ m at the end, digest $scripted\$" \
   || { echo "FAIL: the embedded run's digest is not the scripted run's ($scripted)"; exit 1; }
-echo "install + find_package consumer + examples/embed: ok"
+# examples/own_scheme, as docs/schemes.md builds it: a scheme of its own, registered by
+# name, holds the formation through a shipped leader loss.
+cmake -S "$source/examples/own_scheme" -B "$work/own" -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON \
+      -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" >"$work/own-configure.log" \
+  || { cat "$work/own-configure.log"; exit 1; }
+cmake --build "$work/own" -j2 >"$work/own-build.log" || { cat "$work/own-build.log"; exit 1; }
+own=$("$work/own/formsim_own_scheme" "$prefix/share/formsim/scenarios/faults/leader_loss_two_leaders.toml") \
+  || { echo "FAIL: own scheme: $own"; exit 1; }
+echo "$own"
+echo "$own" | grep -Eq "^faults-leader-loss-two-leaders under plain_consensus: 1200 samples, 1 faults, formation error 0\.[0-9]+ m at the end: held$" \
+  || { echo "FAIL: unexpected output of examples/own_scheme"; exit 1; }
+echo "install + find_package consumer + examples/embed + examples/own_scheme: ok"

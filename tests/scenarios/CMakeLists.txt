@@ -16,4 +16,5 @@ formsim_add_test_binary(formsim_scenarios_tests
     read_safety_test.cpp
     session_threads_test.cpp
     toml_parse_test.cpp
+    scheme_loader_test.cpp
   LIBS formsim_scenarios)

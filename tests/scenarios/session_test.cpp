@@ -215,3 +215,37 @@ TEST(Session, RefusesLiveChangesItCannotMakeExactly) {
 }
 
 }  // namespace
+
+namespace formsim::scenarios {
+namespace {
+
+// A topology change that leaves the estimator unstable (gamma = 8 after the leader is
+// lost: spectral radius 1.058) is said when it happens, and summary.json marks the run
+// diverged; the same run at gamma = 2 is not.
+TEST(SessionDivergence, AnUnstableTopologyChangeIsWarnedAndTheRunMarkedDiverged) {
+  const std::string file = std::string(FORMSIM_SCENARIO_DIR) + "/faults/leader_loss_single.toml";
+  for (const double gamma : {8.0, 2.0}) {
+    OpenResult opened = Session::open(file, std::vector<std::string>{"estimation.gamma=" + std::to_string(gamma)});
+    ASSERT_TRUE(opened.ok());
+    Session& s = *opened.session;
+    s.runUntil(19.0);
+    EXPECT_TRUE(s.takeNotices().empty());
+    s.runUntil(21.0);
+    const std::vector<std::string> notices = s.takeNotices();
+    s.run();
+    const std::string summary = s.summaryJson();
+    if (gamma == 8.0) {
+      ASSERT_EQ(notices.size(), 1u);
+      EXPECT_NE(notices[0].find("t = 20 s: the estimation graph in effect now makes the sampled estimator diverge"),
+                std::string::npos) << notices[0];
+      EXPECT_NE(summary.find("\"diverged\": true"), std::string::npos);
+      EXPECT_NE(summary.find("\"spectral_radius\": 1.058"), std::string::npos) << summary.substr(0, 600);
+    } else {
+      EXPECT_TRUE(notices.empty());
+      EXPECT_NE(summary.find("\"diverged\": false"), std::string::npos);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace formsim::scenarios

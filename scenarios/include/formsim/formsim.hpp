@@ -19,6 +19,8 @@
 // and the equations are private to the engine; the renderer is formsim::render.
 
 #include <formsim/engine/records.hpp>
+#include <formsim/engine/scheme.hpp>
+#include <formsim/engine/scheme_registry.hpp>
 #include <formsim/engine/snapshot.hpp>
 #include <formsim/faults/fault_kind.hpp>
 #include <formsim/scenarios/diagnostics.hpp>

@@ -26,6 +26,8 @@ struct RunOptions {
   /// Called every 32 controller samples, and once with `done` when the run ends; its
   /// last `wall` is the report's wallSeconds, so the two speeds shown agree.
   std::function<void(const RunProgress&)> progress;
+  /// Called with each warning the run gives as it goes (Session::takeNotices), when set.
+  std::function<void(const std::string&)> notice;
   const std::atomic<bool>* stop = nullptr; ///< set (by a signal handler) to stop early
   SessionObserver* observer = nullptr;     ///< frames, a test
   std::vector<std::string> warnings;       ///< the loader's warnings, logged as events at t = 0

@@ -105,6 +105,9 @@ class Session {
   /// A flag the simulation reads between physics steps too (Simulation::setStopFlag): a
   /// stop cuts a long sample short, and the session is then over, that sample unrecorded.
   void setStopFlag(const std::atomic<bool>* stop);
+  /// Warnings the run gave since the last call, in time order: a topology change that
+  /// made the paper's estimator diverge (its sampled spectral radius >= 1).
+  std::vector<std::string> takeNotices();
   std::int64_t sample() const;  ///< controller samples done
   double time() const;          ///< s simulated: sample() * T
   double duration() const;      ///< s, the scenario's

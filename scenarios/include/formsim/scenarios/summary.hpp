@@ -8,6 +8,7 @@
 #include <formsim/scenarios/expectation.hpp>
 #include <formsim/scenarios/scenario_def.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,18 @@ struct FaultReport {
   faults::FaultOutcome outcome;
 };
 
+/// The estimator's graphs became unstable during the run: the sampled spectral radius of
+/// the paper's estimator on the graphs a topology change left in effect was >= 1.
+struct Divergence {
+  double t = 0.0;              ///< s, the topology change
+  double spectralRadius = 0.0;
+  double estimationErrorThen = 0.0;  ///< m, the team's, at that change
+};
+
 struct RunFacts {
   double wallSeconds = 0.0;
+  /// The last topology change that left an unstable estimator in effect, if any.
+  std::optional<Divergence> divergence;
   std::string digest;
   std::vector<FaultReport> faults;
   std::vector<ExpectationResult> expectations;  ///< judged [[expect]] entries

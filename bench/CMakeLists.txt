@@ -7,6 +7,10 @@ target_link_libraries(formsim_bench_scenes PUBLIC formsim_engine)
 add_executable(formsim_step_bench step_bench.cpp)
 target_link_libraries(formsim_step_bench PRIVATE formsim_bench_scenes formsim_engine_internals benchmark::benchmark)
 
+# What a scheme costs: the default, the same through the interface, the baselines.
+add_executable(formsim_scheme_bench scheme_bench.cpp)
+target_link_libraries(formsim_scheme_bench PRIVATE formsim_bench_scenes formsim_engine_internals benchmark::benchmark)
+
 # The safety layer's cost, off against on at 100 and 1000 robots (the target: at most 1.3x).
 add_executable(formsim_safety_bench safety_bench.cpp)
 target_link_libraries(formsim_safety_bench PRIVATE formsim_bench_scenes benchmark::benchmark)

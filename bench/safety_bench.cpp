@@ -6,6 +6,7 @@
 // Run:  build/bench/formsim_safety_bench --benchmark_repetitions=9 --benchmark_enable_random_interleaving=true
 #include "bench_args.hpp"
 #include "bench_scenes.hpp"
+#include "median_collector.hpp"
 
 #include <benchmark/benchmark.h>
 #include <formsim/engine/simulation.hpp>
@@ -38,28 +39,13 @@ void BM_StepSafetyOn(benchmark::State& state) { step(state, true); }
 BENCHMARK(BM_StepSafetyOff)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepSafetyOn)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
-// Keeps the median of each benchmark's repetitions (or its single run).
-class MedianCollector : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, double> usPerIteration;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& run : runs) {
-      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
-      if (median || run.run_type == Run::RT_Iteration) {
-        const std::string key = run.run_name.function_name + "/" + run.run_name.args;
-        if (median || !usPerIteration.count(key)) usPerIteration[key] = run.GetAdjustedRealTime();
-      }
-    }
-  }
-};
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string csvPath = formsim::bench::csvPathArgument(argc, argv, "safety_bench.csv");
   benchmark::Initialize(&argc, argv);
-  MedianCollector reporter;
+  formsim::bench::MedianCollector reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   std::ofstream csv(csvPath);
   csv << "robots,off_us_per_sample,on_us_per_sample,ratio\n";

@@ -6,6 +6,7 @@
 //   build/bench/formsim_execution_bench --benchmark_repetitions=9 --benchmark_enable_random_interleaving=true
 // It prints the medians and their ratio, and writes execution_bench.csv.
 #include "bench_scenes.hpp"
+#include "median_collector.hpp"
 
 #include <benchmark/benchmark.h>
 #include <formsim/engine/simulation.hpp>
@@ -72,32 +73,19 @@ void BM_RobotClocks(benchmark::State& state) { step(state, true); }
 BENCHMARK(BM_LockStep)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RobotClocks)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
-class MedianCollector : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, double> us;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& run : runs) {
-      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
-      const std::string key = run.run_name.function_name + "/" + run.run_name.args;
-      if (median || (run.run_type == Run::RT_Iteration && !us.count(key))) us[key] = run.GetAdjustedRealTime();
-    }
-  }
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  MedianCollector reporter;
+  formsim::bench::MedianCollector reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   std::ofstream csv("execution_bench.csv");
   csv << "robots,lock_step_us,robot_clocks_us,ratio\n";
   std::printf("\nmedian us per controller sample\n%8s %12s %14s %8s\n", "robots", "lock-step", "robot clocks", "ratio");
   for (int n : {100, 1000}) {
     const std::string arg = std::to_string(n);
-    if (!reporter.us.count("BM_LockStep/" + arg) || !reporter.us.count("BM_RobotClocks/" + arg)) continue;
-    const double lock = reporter.us["BM_LockStep/" + arg], clocks = reporter.us["BM_RobotClocks/" + arg];
+    if (!reporter.usPerIteration.count("BM_LockStep/" + arg) || !reporter.usPerIteration.count("BM_RobotClocks/" + arg)) continue;
+    const double lock = reporter.usPerIteration["BM_LockStep/" + arg], clocks = reporter.usPerIteration["BM_RobotClocks/" + arg];
     std::printf("%8d %12.1f %14.1f %8.2f\n", n, lock, clocks, clocks / lock);
     csv << n << "," << lock << "," << clocks << "," << clocks / lock << "\n";
   }

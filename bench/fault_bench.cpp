@@ -2,6 +2,7 @@
 // and with Bernoulli loss on every link of both graphs, against the same step with no
 // fault scheduler at all. Run: build/bench/formsim_fault_bench --benchmark_repetitions=5
 #include "bench_args.hpp"
+#include "median_collector.hpp"
 #include "bench_scenes.hpp"
 
 #include <benchmark/benchmark.h>
@@ -63,30 +64,17 @@ BENCHMARK(BM_NoFaultLayer)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FaultsIdle)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BernoulliOnEveryLink)->Unit(benchmark::kMicrosecond);
 
-class MedianCollector : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, double> us;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& run : runs) {
-      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
-      const std::string key = run.run_name.function_name;
-      if (median || (run.run_type == Run::RT_Iteration && !us.count(key))) us[key] = run.GetAdjustedRealTime();
-    }
-  }
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string csvPath = formsim::bench::csvPathArgument(argc, argv, "fault_bench.csv");
   benchmark::Initialize(&argc, argv);
-  MedianCollector reporter;
+  formsim::bench::MedianCollector reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  const double base = reporter.us["BM_NoFaultLayer"];
+  const double base = reporter.usPerIteration["BM_NoFaultLayer"];
   if (base <= 0) return 0;
-  const double idle = reporter.us["BM_FaultsIdle"] / base;
-  const double loss = reporter.us["BM_BernoulliOnEveryLink"] / base;
+  const double idle = reporter.usPerIteration["BM_FaultsIdle"] / base;
+  const double loss = reporter.usPerIteration["BM_BernoulliOnEveryLink"] / base;
   std::printf("\n1000 robots, one controller sample (medians):\n");
   std::printf("  faults scheduled, none active: %.3f x the step without a fault layer (+%.1f%%)\n", idle, (idle - 1) * 100);
   std::printf("  Bernoulli loss on every link:  %.3f x (+%.1f%%)\nCSV in %s\n", loss, (loss - 1) * 100, csvPath.c_str());

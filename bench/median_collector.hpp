@@ -1,7 +1,7 @@
 #pragma once
 // A console reporter that also keeps the median of each benchmark's repetitions (or its
-// single run), in microseconds per iteration, keyed "BM_Name/args": what the benchmarks'
-// closing tables and CSV files are made of.
+// single run), in the benchmark's time unit per iteration, keyed "BM_Name/args" ("BM_Name"
+// for one without arguments): what the benchmarks' closing tables and CSV files are made of.
 
 #include <benchmark/benchmark.h>
 
@@ -19,7 +19,8 @@ class MedianCollector : public benchmark::ConsoleReporter {
     for (const Run& run : runs) {
       const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
       if (median || run.run_type == Run::RT_Iteration) {
-        const std::string key = run.run_name.function_name + "/" + run.run_name.args;
+        const std::string& args = run.run_name.args;
+        const std::string key = run.run_name.function_name + (args.empty() ? "" : "/" + args);
         if (median || !usPerIteration.count(key)) usPerIteration[key] = run.GetAdjustedRealTime();
       }
     }

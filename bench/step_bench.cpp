@@ -6,6 +6,7 @@
 // The table at the end gives the median time per robot-step and the ratio.
 #include "bench_args.hpp"
 #include "bench_scenes.hpp"
+#include "median_collector.hpp"
 
 #include <benchmark/benchmark.h>
 #include <box2d/box2d.h>
@@ -72,30 +73,12 @@ BENCHMARK(BM_BareBox2DStock)->Arg(4)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benc
 BENCHMARK(BM_BareBox2D)->Arg(4)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FormsimStep)->Arg(4)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
-// Keeps the median of each benchmark's repetitions (or its single run) for the table.
-class MedianCollector : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, double> nsPerIteration;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& run : runs) {
-      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
-      if (median || run.run_type == Run::RT_Iteration) {
-        const std::string key = run.run_name.function_name + "/" + run.run_name.args;
-        if (median || !nsPerIteration.count(key)) {
-          nsPerIteration[key] = run.GetAdjustedRealTime() * 1e3;  // reported in us
-        }
-      }
-    }
-  }
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string csvPath = formsim::bench::csvPathArgument(argc, argv, "step_bench.csv");
   benchmark::Initialize(&argc, argv);
-  MedianCollector reporter;
+  formsim::bench::MedianCollector reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   std::ofstream csv(csvPath);
   csv << "robots,stock_box2d_ns,bare_box2d_ns,formsim_ns,ratio_to_stock,ratio_to_bare,formsim_realtime_factor\n";
@@ -103,14 +86,14 @@ int main(int argc, char** argv) {
               "bare Box2D", "formsim", "formsim/stock", "formsim/bare", "x real time");
   for (int n : {4, 100, 1000, 10000}) {
     const std::string arg = std::to_string(n);
-    auto& times = reporter.nsPerIteration;
+    auto& times = reporter.usPerIteration;
     if (!times.count("BM_BareBox2D/" + arg) || !times.count("BM_FormsimStep/" + arg) ||
         !times.count("BM_BareBox2DStock/" + arg))
       continue;
     const double steps = 5.0 * n;  // robot-steps per iteration: stepsPerSample * n
-    const double stock = times["BM_BareBox2DStock/" + arg] / steps;
-    const double bare = times["BM_BareBox2D/" + arg] / steps;
-    const double full = reporter.nsPerIteration["BM_FormsimStep/" + arg] / steps;
+    const double stock = 1e3 * times["BM_BareBox2DStock/" + arg] / steps;  // us to ns
+    const double bare = 1e3 * times["BM_BareBox2D/" + arg] / steps;
+    const double full = 1e3 * times["BM_FormsimStep/" + arg] / steps;
     const double realtime = 0.05 / (full * steps * 1e-9);  // one iteration simulates 0.05 s
     std::printf("%8d %12.1f %12.1f %10.1f %15.3f %14.3f %12.2f\n", n, stock, bare, full, full / stock,
                 full / bare, realtime);

@@ -130,3 +130,26 @@ TEST(SchemeLoader, ABaselinesRunIsTheSameForAnyThreadCount) {
 
 }  // namespace
 }  // namespace formsim::scenarios
+
+namespace formsim::scenarios {
+namespace {
+
+// The safety layer filters any scheme's commands: on the narrow passage it changes some
+// of leader_follower's, and the run stays finite.
+TEST(SchemeLoader, TheSafetyLayerFiltersABaselinesCommands) {
+  OpenResult opened = Session::open(std::string(FORMSIM_SCENARIO_DIR) + "/safety/narrow_passage.toml",
+                                    std::vector<std::string>{"control.scheme=leader_follower", "simulation.duration=30"});
+  ASSERT_TRUE(opened.ok());
+  opened.session->run();
+  ASSERT_FALSE(opened.session->simulation().failure());
+  int changed = 0;
+  for (int i = 0; i < static_cast<int>(opened.session->scenario().sim.robots.size()); ++i) {
+    const auto safety = opened.session->simulation().safetySummary(i);
+    ASSERT_TRUE(safety.has_value());
+    changed += static_cast<int>(safety->changedSamples);
+  }
+  EXPECT_GT(changed, 0);
+}
+
+}  // namespace
+}  // namespace formsim::scenarios

@@ -51,6 +51,8 @@ void Simulation::State::startScheme() {
   schemeState.assign(n * static_cast<std::size_t>(schemeStateSize), 0.0);
   pendingMessages.assign(n * (sizeE + sizeC), 0.0);
   decisions.assign(n, SchemeDecision{});
+  record.schemeColumns = scheme->columns();
+  record.schemeValues.assign(n * record.schemeColumns.size(), 0.0);
   std::array<std::vector<double>, 2> initial{std::vector<double>(n * sizeE), std::vector<double>(n * sizeC)};
   for (std::size_t i = 0; i < n; ++i) {
     const RobotStart start{static_cast<int>(i), &def.robots[i], &def};
@@ -90,6 +92,8 @@ void Simulation::State::stepScheme(std::size_t i, const ReferenceSample& referen
   out.estimationMessage = pending.first(sizeE);
   out.controlMessage = pending.last(sizeC);
   out.estimate = r.xi;
+  const std::size_t m = record.schemeColumns.size();
+  out.columns = std::span(record.schemeValues).subspan(i * m, m);
   scheme->step(view,
                std::span(schemeState).subspan(i * static_cast<std::size_t>(schemeStateSize), static_cast<std::size_t>(schemeStateSize)),
                out);

@@ -2,6 +2,7 @@
 #include <formsim/engine/simulation_def.hpp>
 #include <formsim/engine/scheme.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -120,6 +121,13 @@ std::vector<std::string> validate(const SimulationDef& def) {
                 def.scheme->stateSize() <= kMaxSchemeState,
             "scheme " + def.schemeName + ": messages of 0 to " + std::to_string(kMaxSchemeMessage) +
                 " doubles and a state of 0 to " + std::to_string(kMaxSchemeState) + " are allowed");
+    for (const std::string& column : def.scheme->columns()) {
+      const bool named = !column.empty() && std::all_of(column.begin(), column.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+      });
+      require(named, "scheme " + def.schemeName + ": a column name is lower case letters, digits and _, got \"" +
+                         column + "\"");
+    }
     require(layout.estimateField < 0 || layout.estimateField + 3 <= layout.size(layout.estimateGraph),
             "scheme " + def.schemeName + ": its estimate field lies outside its message");
     // Robots on their own clocks deliver messages in continuous time, which carries the

@@ -31,8 +31,9 @@ constexpr const char* kStateDoc = R"(The last sample's state: {timeseries.csv co
 
 The arrays hold exactly the values of that sample's rows in timeseries.csv (float64 for
 numbers, int64 for ``robot`` and the 0/1 flags, ``<U11`` strings for ``role``), robots in
-scenario order; ``t`` is the sample's time, one period before ``sim.t``. Raises
-RuntimeError before the first step.)";
+scenario order; ``t`` is the sample's time, one period before ``sim.t``. A scheme's own
+columns (docs/schemes.md) come last, as in the file. Raises RuntimeError before the first
+step.)";
 
 constexpr const char* kInjectDoc = R"(Adds a fault to the running schedule; returns its id.
 

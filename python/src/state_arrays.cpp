@@ -89,6 +89,14 @@ py::dict stateArrays(const engine::SampleRecord& record) {
   }
   py::dict out;
   for (std::size_t c = 0; c < columns.size(); ++c) out[columns[c].name] = std::move(arrays[c]);
+  // A scheme's own columns, after the fixed ones, as in timeseries.csv.
+  const std::size_t own = record.schemeColumns.size();
+  for (std::size_t c = 0; c < own; ++c) {
+    py::array_t<double> a(n);
+    double* values = a.mutable_data();
+    for (py::ssize_t i = 0; i < n; ++i) values[i] = record.schemeValues[static_cast<std::size_t>(i) * own + c];
+    out[py::str(record.schemeColumns[c])] = std::move(a);
+  }
   return out;
 }
 

@@ -107,17 +107,20 @@ std::span<const TimeseriesColumn> timeseriesColumns(bool safetyLayer) {
   return safetyLayer ? all : all.first(all.size() - 1);
 }
 
-std::string timeseriesHeader(bool safetyLayer) {
+std::string timeseriesHeader(bool safetyLayer, std::span<const std::string> schemeColumns) {
   std::string out;
   for (const TimeseriesColumn& c : timeseriesColumns(safetyLayer)) {
     if (!out.empty()) out += ',';
     out += c.name;
   }
+  for (const std::string& name : schemeColumns) out += "," + name;
   return out + "\n";
 }
 
 void appendTimeseriesRows(const engine::SampleRecord& record, std::string& out) {
-  for (const engine::RobotRecord& r : record.robots) {
+  const std::size_t own = record.schemeColumns.size();
+  for (std::size_t index = 0; index < record.robots.size(); ++index) {
+    const engine::RobotRecord& r = record.robots[index];
     bool first = true;
     for (const TimeseriesColumn& c : timeseriesColumns(record.safetyLayer)) {
       if (!first) out += ',';
@@ -133,6 +136,10 @@ void appendTimeseriesRows(const engine::SampleRecord& record, std::string& out) 
           out += engine::roleName(r.role);
           break;
       }
+    }
+    for (std::size_t c = 0; c < own; ++c) {
+      out += ',';
+      appendNumber(out, record.schemeValues[index * own + c]);
     }
     out += '\n';
   }
@@ -235,8 +242,12 @@ std::string faultEventLine(const faults::FaultEvent& event, const std::vector<st
   return line + "]}\n";
 }
 
-RunOutputs::RunOutputs(std::string directory, bool writeTimeseries, bool safetyColumn)
-    : directory_(std::move(directory)), writeTimeseries_(writeTimeseries), safetyColumn_(safetyColumn) {}
+RunOutputs::RunOutputs(std::string directory, bool writeTimeseries, bool safetyColumn,
+                       std::vector<std::string> schemeColumns)
+    : directory_(std::move(directory)),
+      writeTimeseries_(writeTimeseries),
+      safetyColumn_(safetyColumn),
+      schemeColumns_(std::move(schemeColumns)) {}
 
 RunOutputs::~RunOutputs() {
   if (!committed_) discard();
@@ -251,7 +262,7 @@ bool RunOutputs::open(std::string& error) {
   }
   if (writeTimeseries_ && !timeseries_.open(finalName(directory_, kTimeseries), error)) return false;
   if (!events_.open(finalName(directory_, kEvents), error)) return false;
-  writeRows(timeseriesHeader(safetyColumn_));
+  writeRows(timeseriesHeader(safetyColumn_, schemeColumns_));
   return true;
 }
 

@@ -23,7 +23,8 @@ RunReport ScenarioRunner::run(const RunOptions& options) {
     // A run killed in this folder left its partial files behind (their locks are free now).
     report.removedStalePartials = removeStalePartials(options.outDir);
     outputs = std::make_unique<RunOutputs>(options.outDir, session.scenario().output.timeseries,
-                                           session.scenario().sim.safety.enabled);
+                                           session.scenario().sim.safety.enabled,
+                                           session.simulation().lastRecord().schemeColumns);
     if (!outputs->open(report.error)) return report;
     session.attachOutputs(outputs.get());
   }

@@ -55,7 +55,7 @@ Session::State::State(ScenarioDef s, SessionOptions o)
       sim(run.sim()),
       scheduler(run.scheduler()),
       expectations(recorderFor(scenario)) {
-  digest.add(timeseriesHeader(scenario.sim.safety.enabled));
+  digest.add(timeseriesHeader(scenario.sim.safety.enabled, sim.lastRecord().schemeColumns));
 }
 
 void Session::State::record(SessionEvent event) {

@@ -144,10 +144,12 @@ TEST(Scheme, LeaderFollowerSteersToItsSlotBesideItsHeaviestInNeighbour) {
   h.control.push_back({1, 2, false, 1.0, 3, true, light});
   h.control.push_back({2, 3, false, 2.0, 3, false, heavy});  // held, not fresh: still followed
   h.view.control = h.control;
-  std::vector<double> sent(5);
+  std::vector<double> sent(5), column(1);
   RobotOutput out;
   out.controlMessage = sent;
+  out.columns = column;
   scheme->step(h.view, {}, out);
+  EXPECT_EQ(column[0], 3.0) << "its own column names the predecessor, robot id 3";
   EXPECT_NEAR(out.desiredPoint.x(), 0.0, 1e-12);
   EXPECT_NEAR(out.desiredPoint.y(), 1.0, 1e-12);
   // u = 0.5 (0.2, 0) - 1 ((2, 0) - (0, 1)) = (-1.9, 1).
@@ -166,10 +168,12 @@ TEST(Scheme, LeaderFollowerSteersToItsSlotBesideItsHeaviestInNeighbour) {
 TEST(Scheme, ALeaderFollowerWithNoOneToFollowStandsStillAndSaysSo) {
   const auto scheme = make("leader_follower");
   HandView h(Vec2(2.0, 0.0), Role::kSimple);
-  std::vector<double> sent(5);
+  std::vector<double> sent(5), column{-1.0};
   RobotOutput out;
   out.controlMessage = sent;
+  out.columns = column;
   scheme->step(h.view, {}, out);
+  EXPECT_EQ(column[0], 0.0);
   EXPECT_EQ(out.command, Vec2::Zero());
   EXPECT_TRUE(out.isolated);
 }

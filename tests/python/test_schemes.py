@@ -33,3 +33,20 @@ def test_a_baselines_estimate_is_the_frame_it_steers_by():
     sim = formsim.load(LEADER_LOSS, overrides={"control.scheme": "reference_broadcast", "simulation.duration": 2.0})
     sim.run()
     assert (sim.state()["estimation_error_m"] < 1e-12).all(), "every robot reads the true reference"
+
+
+def test_a_schemes_own_column_is_in_the_timeseries_and_the_state(tmp_path):
+    # leader_follower records whom each robot follows: the compare team's chains are
+    # 1 -> 3 -> 5 and 2 -> 4 -> 6 (scenarios/compare/team.toml).
+    result = formsim.run(LEADER_LOSS, out=tmp_path / "lf", overrides={"control.scheme": "leader_follower",
+                                                                       "simulation.duration": 1.0})
+    header = (tmp_path / "lf" / "timeseries.csv").read_text().splitlines()[0].split(",")
+    assert header[-1] == "predecessor" and header[:-1] == formsim.timeseries_columns()
+    assert result.completed
+    sim = formsim.load(LEADER_LOSS, overrides={"control.scheme": "leader_follower", "simulation.duration": 1.0})
+    sim.run()
+    state = sim.state()
+    assert dict(zip(state["robot"].tolist(), state["predecessor"].tolist())) == {1: 0, 2: 0, 3: 1, 4: 2, 5: 3, 6: 4}
+    default = formsim.load(LEADER_LOSS)
+    default.step()
+    assert "predecessor" not in default.state()

@@ -7,6 +7,7 @@
 //   u_i = ff * u_p + rdot_slot - alpha_i (r_i - r_i^d),  r_i^d = frame_p + R(psi_p) r_iF.
 // No estimator and no consensus: a follower's error is its predecessor's plus its own, and
 // a follower whose predecessor falls silent keeps steering by the last message it heard.
+// Its own column in timeseries.csv, `predecessor`, names whom each robot follows.
 #include "builtin_schemes.hpp"
 
 #include "../feedback_linearisation.hpp"
@@ -32,6 +33,8 @@ class LeaderFollowerScheme : public Scheme {
   MessageLayout layout() const override {
     return {.estimationSize = 0, .controlSize = kMessageSize, .estimateField = 0, .estimateGraph = SchemeGraph::kControl};
   }
+  // Whom each robot follows: the predecessor's id, 0 for a leader or a robot with none.
+  std::vector<std::string> columns() const override { return {"predecessor"}; }
 
   void start(const RobotStart& robot, std::span<double>, FormationState& estimate, std::span<double>,
              std::span<double> controlMessage) const override {
@@ -44,6 +47,7 @@ class LeaderFollowerScheme : public Scheme {
 
   void step(const RobotView& view, std::span<double>, RobotOutput& out) const override {
     out.mode = CommandMode::kHandPoint;
+    out.columns[0] = 0.0;
     const Vec2& offset = view.def->offset;
     if (view.role == Role::kLeader && view.reference) {
       const ReferenceSample& ref = *view.reference;
@@ -68,6 +72,7 @@ class LeaderFollowerScheme : public Scheme {
       out.estimate = impliedFrame(view.handPoint, offset, view.pose.z());
       return;
     }
+    out.columns[0] = predecessor->senderId;
     const std::span<const double> p = predecessor->payload;
     const FormationState frame{p[0], p[1], p[2]};
     const Vec2 predecessorVelocity(p[3], p[4]);

@@ -52,6 +52,10 @@ struct SampleRecord {
   TeamSample team;
   std::vector<RobotRecord> robots;  ///< in SimulationDef::robots order
   bool safetyLayer = false;         ///< [control.safety] is on: its column is recorded
+  /// A scheme's own columns (Scheme::columns()) and their values this sample, robot by
+  /// robot: schemeValues[robot * schemeColumns.size() + c]. Empty for the paper's scheme.
+  std::vector<std::string> schemeColumns;
+  std::vector<double> schemeValues;
 };
 
 enum class EventKind {

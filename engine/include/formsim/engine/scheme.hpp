@@ -98,6 +98,8 @@ struct RobotOutput {
   bool isolated = false;        ///< the robot heard no neighbour it needs (an event says so)
   std::span<double> estimationMessage;  ///< to fill: what it sends on the estimation graph
   std::span<double> controlMessage;     ///< and on the control graph
+  /// To fill: this sample's values of the scheme's own columns (Scheme::columns()).
+  std::span<double> columns;
 };
 
 /// What a scheme knows of the run when it starts robot i.
@@ -117,6 +119,10 @@ class Scheme {
   virtual int stateSize() const { return 0; }
   /// Whether every robot reads the reference, not only the leaders.
   virtual bool readsReferenceEverywhere() const { return false; }
+  /// Names of per-robot values of its own the scheme records each sample, after the
+  /// fixed columns of timeseries.csv and in Simulation.state() (lower case, digits and
+  /// `_`, none a fixed column's name).
+  virtual std::vector<std::string> columns() const { return {}; }
   /// Robot i's initial state, its first estimate and the messages its neighbours hold
   /// before sample 0. The defaults: zero state, the robot's initial estimate, zero messages.
   virtual void start(const RobotStart& robot, std::span<double> state, FormationState& estimate,

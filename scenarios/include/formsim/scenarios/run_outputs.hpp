@@ -48,7 +48,8 @@ std::span<const TimeseriesColumn> timeseriesColumns(bool safetyLayer = false);
 /// One row per robot per recorded sample, formatted with shortest round-trip numbers
 /// (with safety_correction when record.safetyLayer).
 void appendTimeseriesRows(const engine::SampleRecord& record, std::string& out);
-std::string timeseriesHeader(bool safetyLayer = false);
+/// The header line; a scheme's own columns (SampleRecord::schemeColumns) come last.
+std::string timeseriesHeader(bool safetyLayer = false, std::span<const std::string> schemeColumns = {});
 
 /// One JSON object per line, each ending in a newline.
 std::string eventLine(const engine::SimEvent& event);
@@ -66,7 +67,9 @@ std::string jsonString(const std::string& text);
 class RunOutputs {
  public:
   /// `safetyColumn`: the header has the safety layer's column ([control.safety] is on).
-  RunOutputs(std::string directory, bool writeTimeseries, bool safetyColumn = false);
+  /// `schemeColumns`: a scheme's own columns, after the fixed ones (Scheme::columns()).
+  RunOutputs(std::string directory, bool writeTimeseries, bool safetyColumn = false,
+             std::vector<std::string> schemeColumns = {});
   ~RunOutputs();  ///< removes the temporary files unless commit() succeeded
   RunOutputs(const RunOutputs&) = delete;
   RunOutputs& operator=(const RunOutputs&) = delete;
@@ -94,6 +97,7 @@ class RunOutputs {
   std::string directory_;
   bool writeTimeseries_ = true;
   bool safetyColumn_ = false;
+  std::vector<std::string> schemeColumns_;
   PartialFile timeseries_;
   PartialFile events_;
   bool committed_ = false;

@@ -20,6 +20,7 @@ pybind11_add_module(formsim_python MODULE NO_EXTRAS
   src/interruptible.cpp
   src/toml_from_python.cpp
   src/state_arrays.cpp
+  src/team_views.cpp
   src/simulation.cpp
   src/simulation_binding.cpp
   src/batch_binding.cpp

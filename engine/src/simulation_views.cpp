@@ -53,7 +53,7 @@ void Simulation::State::refreshTopology() {
   std::vector<Role> roles(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) roles[i] = robots[i].role;
   event.estimatorSpectralRadius =
-      estimatorSpectralRadius(usable, roles, isActive, def.gamma, period(), def.isolated).value_or(-1.0);
+      engine::estimatorSpectralRadius(usable, roles, isActive, def.gamma, period(), def.isolated).value_or(-1.0);
   events.push_back(std::move(event));
 }
 
@@ -79,6 +79,50 @@ Digraph Simulation::effectiveControlGraph() const {
       g.addEdge(edges[e].from, edges[e].to, edges[e].weight);
   }
   return g;
+}
+
+std::optional<double> Simulation::estimatorSpectralRadius() const {
+  const State& s = *state_;
+  const int n = static_cast<int>(s.robots.size());
+  std::vector<Role> roles(static_cast<std::size_t>(n));
+  std::vector<char> isActive(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    roles[i] = s.robots[i].role;
+    isActive[i] = s.inTeam(i);
+  }
+  return engine::estimatorSpectralRadius(effectiveEstimationGraph(), roles, isActive, s.def.gamma, s.period(),
+                                         s.def.isolated);
+}
+
+std::vector<HeldMessage> Simulation::heldMessages(int robot, SchemeGraph g) const {
+  const State& s = *state_;
+  const Digraph& graph = g == SchemeGraph::kEstimation ? s.def.estimationGraph : s.def.controlGraph;
+  const auto in = graph.inEdges(robot);
+  const int gi = static_cast<int>(g);
+  const auto size = static_cast<std::size_t>(s.communication.payloadSize(gi));
+  const std::span<const double> payloads = s.communication.inboxPayloads(gi, robot);
+  std::vector<HeldMessage> out;
+  for (std::size_t e = 0; e < in.size(); ++e) {
+    HeldMessage m;
+    m.sender = in[e].from;
+    m.weight = in[e].weight;
+    if (g == SchemeGraph::kEstimation) {
+      const EstimationInbox& inbox = s.communication.estimationInboxes(robot)[e];
+      m.sentAt = inbox.message.sentAt;
+      m.fresh = inbox.fresh;
+      if (!s.scheme) m.payload = {inbox.message.xi.x(), inbox.message.xi.y(), inbox.message.xi.z(),
+                                  inbox.message.xidot.x(), inbox.message.xidot.y(), inbox.message.xidot.z()};
+    } else {
+      const ControlInbox& inbox = s.communication.controlInboxes(robot)[e];
+      m.sentAt = inbox.message.sentAt;
+      m.fresh = inbox.fresh;
+      if (!s.scheme) m.payload = {inbox.message.trackingError.x(), inbox.message.trackingError.y()};
+    }
+    if (s.scheme) m.payload.assign(payloads.begin() + static_cast<std::ptrdiff_t>(e * size),
+                                   payloads.begin() + static_cast<std::ptrdiff_t>((e + 1) * size));
+    out.push_back(std::move(m));
+  }
+  return out;
 }
 
 LeaderReachability Simulation::leaderReachability() const {

@@ -3,6 +3,7 @@
 #include "errors.hpp"
 #include "interruptible.hpp"
 #include "state_arrays.hpp"
+#include "team_views.hpp"
 #include "toml_from_python.hpp"
 
 #include <chrono>
@@ -124,6 +125,16 @@ py::dict Simulation::state() const {
   InUse use(*this);
   if (session_->sample() == 0) throw std::runtime_error("no sample has run yet: call step() first");
   return stateArrays(session_->lastRecord());
+}
+
+py::dict Simulation::graphs() const {
+  InUse use(*this);
+  return graphArrays(session_->simulation());
+}
+
+py::dict Simulation::messages() const {
+  InUse use(*this);
+  return messageArrays(session_->simulation());
 }
 
 py::list Simulation::events() const {

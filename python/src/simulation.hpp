@@ -44,6 +44,8 @@ class Simulation {
   const std::string& name() const { return session_->scenario().name; }
 
   py::dict state() const;
+  py::dict graphs() const;
+  py::dict messages() const;
   py::list events() const;
   py::object summary() const;
   std::string digest() const;

@@ -63,6 +63,13 @@ void bindSimulation(py::module_& m) {
                              "Whether the run is over (its duration reached, or its state not finite).")
       .def_property_readonly("name", &Simulation::name, "The scenario's name, as summary.json has it.")
       .def("state", &Simulation::state, kStateDoc)
+      .def("graphs", &Simulation::graphs,
+           "The graphs in effect now, after faults: {'estimation': {...}, 'control': {...}, 'spanning_tree', "
+           "'cut_off', 'spectral_radius'}; each graph's 'edges' (m x 2 robot ids, from -> to), 'weights' and "
+           "'adjacency' (n x n, a_ij the weight of j -> i). docs/python.md.")
+      .def("messages", &Simulation::messages,
+           "What each robot holds from its in-edges after the last sample, per graph: 'receiver', 'sender' "
+           "(ids), 'sent_at', 'fresh' and 'payload' (edges x message size). docs/python.md.")
       .def("events", &Simulation::events,
            "Every event so far, oldest first: a list of dicts, the lines of events.jsonl.")
       .def("summary", &Simulation::summary, "The run so far as summary.json has it, a dict.")

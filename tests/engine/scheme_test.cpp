@@ -197,3 +197,35 @@ TEST(Scheme, ASchemeOnRobotClocksIsRefusedByValidate) {
 
 }  // namespace
 }  // namespace formsim::engine
+
+namespace formsim::engine {
+namespace {
+
+// What a robot holds from its neighbours reads the same whichever way the paper's scheme
+// runs: the built-in messages are laid out as its interface form sends them.
+TEST(Scheme, HeldMessagesReadTheSameForTheBuiltInAndTheInterfaceForm) {
+  const SimulationDef def = testscenes::paperCase1(2.0);
+  Simulation builtIn(def), viaInterface(throughTheInterface(def));
+  for (int k = 0; k < 30; ++k) {
+    builtIn.advance();
+    viaInterface.advance();
+  }
+  for (int robot = 0; robot < 4; ++robot) {
+    for (SchemeGraph g : {SchemeGraph::kEstimation, SchemeGraph::kControl}) {
+      const std::vector<HeldMessage> a = builtIn.heldMessages(robot, g), b = viaInterface.heldMessages(robot, g);
+      ASSERT_EQ(a.size(), b.size());
+      for (std::size_t e = 0; e < a.size(); ++e) {
+        EXPECT_EQ(a[e].sender, b[e].sender);
+        EXPECT_EQ(a[e].sentAt, 28);  // sent after sample 28, delivered at 29
+        EXPECT_TRUE(a[e].fresh);
+        EXPECT_EQ(a[e].payload, b[e].payload);
+        EXPECT_EQ(a[e].payload.size(), g == SchemeGraph::kEstimation ? 6u : 2u);
+      }
+    }
+  }
+  ASSERT_TRUE(builtIn.estimatorSpectralRadius().has_value());
+  EXPECT_LT(*builtIn.estimatorSpectralRadius(), 1.0);
+}
+
+}  // namespace
+}  // namespace formsim::engine

@@ -5,6 +5,7 @@
 
 #include <formsim/engine/contacts.hpp>
 #include <formsim/engine/records.hpp>
+#include <formsim/engine/scheme.hpp>
 #include <formsim/engine/seams.hpp>
 #include <formsim/engine/simulation_def.hpp>
 #include <formsim/engine/snapshot.hpp>
@@ -18,6 +19,15 @@
 namespace formsim::engine {
 
 class Simulation;
+
+/// One message a robot holds from one in-edge (Simulation::heldMessages).
+struct HeldMessage {
+  int sender = -1;            ///< the sender's robot index
+  std::int64_t sentAt = -1;   ///< the sample it was sent after; -1: the initial message
+  bool fresh = false;         ///< delivered at the last sample; false: held from before
+  double weight = 1.0;        ///< the edge's weight
+  std::vector<double> payload;
+};
 
 /// Called at the start of every controller sample, before anything else: the place where
 /// a fault scheduler changes the seams and the leader set.
@@ -93,6 +103,15 @@ class Simulation {
   Digraph effectiveEstimationGraph() const;
   Digraph effectiveControlGraph() const;
   LeaderReachability leaderReachability() const;
+  /// The spectral radius of the paper's sampled estimator on effectiveEstimationGraph()
+  /// with the roles now (estimator_stability.hpp; below 1 it converges); nothing for a
+  /// team larger than kMaxStabilityCheckRobots.
+  std::optional<double> estimatorSpectralRadius() const;
+  /// The messages robot `robot` holds on its in-edges of graph `g` (scheme.hpp), as its
+  /// last sample saw them, in Digraph::inEdges order. The paper's scheme's payloads are
+  /// laid out as its interface form sends them: (xi, xidot) on the estimation graph, e on
+  /// the control graph.
+  std::vector<HeldMessage> heldMessages(int robot, SchemeGraph g) const;
 
   void fillSnapshot(WorldSnapshot& snapshot) const;
 

@@ -34,6 +34,8 @@ if(TARGET formsim_render)
   target_link_libraries(formsim_python PRIVATE formsim_render)
   target_compile_definitions(formsim_python PRIVATE FORMSIM_PYTHON_HAVE_RENDER=1)
 endif()
+# formsim.__version__: the project's version, one number for the package and the library.
+target_compile_definitions(formsim_python PRIVATE FORMSIM_VERSION="${PROJECT_VERSION}")
 
 # The package's Python files, copied next to the module whenever they change.
 set(packageFiles __init__.py _errors.py _results.py _read_run.py _core.pyi py.typed)

@@ -26,10 +26,17 @@ from ._core import Simulation
 from ._read_run import Run, read_run
 from ._results import RunResult
 
+__version__ = _core.__version__
+
 __all__ = [
     "Diagnostic", "Run", "RunResult", "ScenarioError", "ScenarioWarning", "Simulation", "SimulationError",
     "check", "load", "loads", "read_run", "run", "timeseries_columns",
 ]
+
+
+def __dir__() -> List[str]:
+    # The API only: not the modules and typing names this file imports.
+    return sorted(__all__ + ["__version__"])
 
 Path = Union[str, "os.PathLike[str]"]
 Overrides = Union[Mapping[str, Any], Iterable[str], None]

@@ -14,6 +14,7 @@
 #include <pybind11/stl.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,8 +78,23 @@ py::dict runFile(const std::string& path, const std::vector<std::string>& overri
   // `formsim run`'s default folder: the scenario names it, as one safe path component.
   item.outDir = out ? *out : "runs/" + scenarios::safePathComponent(item.scenario.name);
   scenarios::removeStalePartials(item.outDir);
-  runOnWorker([&](const std::atomic<bool>& stop) { runItem(item, stop); });
-  if (!item.report.completed) raiseSimulationError(path + ": " + item.report.error);
+  // A run that stops (Ctrl-C, an error) leaves no folder it made and wrote nothing into.
+  std::error_code ec;
+  const bool existed = std::filesystem::exists(item.outDir, ec);
+  const auto removeIfLeftEmpty = [&] {
+    std::error_code ignored;
+    if (!existed && std::filesystem::is_empty(item.outDir, ignored)) std::filesystem::remove(item.outDir, ignored);
+  };
+  try {
+    runOnWorker([&](const std::atomic<bool>& stop) { runItem(item, stop); });
+  } catch (...) {
+    removeIfLeftEmpty();
+    throw;
+  }
+  if (!item.report.completed) {
+    removeIfLeftEmpty();
+    raiseSimulationError(path + ": " + item.report.error);
+  }
   return resultOf(item);
 }
 

@@ -14,6 +14,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("_timeseries_columns", &formsim::python::timeseriesColumnKinds, py::arg("safety_layer") = false,
         "[(name, 'number' | 'integer' | 'role')] of timeseries.csv, in file order; with safety_layer, the "
         "safety layer's column too.");
+  m.attr("__version__") = FORMSIM_VERSION;
 #if FORMSIM_PYTHON_HAVE_RENDER
   m.attr("_has_renderer") = true;
 #else

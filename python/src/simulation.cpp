@@ -109,6 +109,10 @@ void Simulation::run(std::optional<double> until) {
   const engine::SimulationDef& def = session_->simulation().def();
   const std::int64_t target = until ? std::min(def.sampleAt(*until), def.totalSamples())
                                     : def.totalSamples();
+  if (until && target < session_->sample()) {
+    throw py::value_error("until = " + py::str(py::float_(*until)).cast<std::string>() + " s is before the time now, t = " +
+                          py::str(py::float_(session_->time())).cast<std::string>() + " s: a run only goes forward");
+  }
   // Slices of about 10 ms of stepping, so that Ctrl-C is seen between them.
   runInSlices([&] {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(kSliceSeconds);

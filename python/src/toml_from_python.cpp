@@ -32,6 +32,11 @@ std::unique_ptr<toml::node> tomlNode(const py::handle& value, const std::string&
   if (PyUnicode_Check(value.ptr())) return std::make_unique<toml::value<std::string>>(value.cast<std::string>());
   if (PyDict_Check(value.ptr())) return std::make_unique<toml::table>(tomlTable(value, path));
   if (PyList_Check(value.ptr()) || PyTuple_Check(value.ptr())) return tomlArray(value, path);
+  // A numpy array (ids[1:2]) is the list of its items: item() would take a one-element
+  // array for its one value.
+  if (py::hasattr(value, "ndim") && py::hasattr(value, "tolist") && value.attr("ndim").cast<int>() > 0) {
+    return tomlNode(value.attr("tolist")(), path);
+  }
   // A numpy scalar (np.float64 is a float already; np.int64, np.bool_ and np.str_ are
   // not): its item() is the Python value.
   if (py::hasattr(value, "dtype") && py::hasattr(value, "item")) {

@@ -2,7 +2,6 @@
 #include <formsim/scenarios/run_outputs.hpp>
 #include <formsim/scenarios/runner.hpp>
 
-#include <chrono>
 #include <memory>
 
 namespace formsim::scenarios {
@@ -10,11 +9,6 @@ namespace formsim::scenarios {
 ScenarioRunner::ScenarioRunner(const ScenarioDef& scenario) : session_(scenario) {}
 
 RunReport ScenarioRunner::run(const RunOptions& options) {
-  // Wall-clock time is read here, outside the step, only for the progress display.
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  auto elapsed = [&start] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-
   RunReport report;
   Session& session = session_;
   session.recordWarnings(options.warnings);
@@ -56,7 +50,9 @@ RunReport ScenarioRunner::run(const RunOptions& options) {
       }
       break;
     }
-    if (options.progress && (session.sample() & 31) == 0) progress(false, elapsed());
+    // The session's own wall time, as the last call and the summary give it: one clock, so
+    // the calls' times never run backwards (a clock of the whole loop ran ahead of it).
+    if (options.progress && (session.sample() & 31) == 0) progress(false, session.wallSeconds());
   }
   if (options.observer) session.removeObserver(options.observer);
   session.setStopFlag(nullptr);

@@ -4,6 +4,8 @@ import ast
 import inspect
 import pathlib
 
+import pytest
+
 import formsim
 from formsim import _core
 from conftest import CASE1, scenario
@@ -68,3 +70,30 @@ def test_a_run_with_the_safety_layer_has_its_column_last(tmp_path):
     assert header.split(",") == formsim.timeseries_columns(safety_layer=True)
     assert formsim.timeseries_columns(safety_layer=True)[-1] == "safety_correction"
     assert formsim.timeseries_columns(safety_layer=True)[:-1] == formsim.timeseries_columns()
+
+
+def test_the_package_says_its_version_and_shows_only_its_api():
+    assert formsim.__version__ == "0.1.0"
+    shown = [n for n in dir(formsim) if not n.startswith("_")]
+    assert shown == sorted(formsim.__all__)
+    for name in ("Any", "List", "math", "os", "numbers"):
+        assert name not in dir(formsim)
+
+
+def test_numpy_arrays_and_scalars_are_taken_where_lists_and_numbers_are():
+    import numpy as np
+    ids = np.array([1, 2, 3, 4])
+    sim = formsim.load(CASE1)
+    sim.inject({"id": "a", "kind": "robot_loss", "targets": ids[1:2]}, at=np.float64(1.0))
+    sim.inject({"id": "b", "kind": "robot_loss", "targets": [np.int64(3)]}, at=1.5)
+    sim.run(until=2.0)
+    assert [e["id"] for e in sim.events() if e["type"] == "fault_start"] == ["a", "b"]
+
+
+def test_a_run_until_a_time_already_past_says_so():
+    sim = formsim.load(CASE1)
+    sim.run(until=5.0)
+    with pytest.raises(ValueError, match="until = 2.0 s is before the time now, t = 5.0 s"):
+        sim.run(until=2.0)
+    sim.run(until=5.0)  # the time now: nothing to do, and no error
+    assert sim.t == pytest.approx(5.0)

@@ -39,7 +39,7 @@ def test_ctrl_c_stops_a_whole_run_and_leaves_no_outputs(tmp_path):
     timer.join()
     # A run finished before the signal was seen would have put its files in place.
     assert not (tmp_path / "run" / "summary.json").exists()
-    assert not [p for p in (tmp_path / "run").iterdir() if not p.name.startswith(".")]
+    assert not (tmp_path / "run").exists(), "the folder it made, and left empty, is gone"
 
 
 def test_ctrl_c_stops_a_check():

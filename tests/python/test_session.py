@@ -24,7 +24,8 @@ def test_run_until_rounds_to_a_sample_and_never_goes_back():
     assert (sim.duration, sim.period, sim.name) == (60.0, 0.05, "paper-case1")
     sim.run(until=0.52)
     assert sim.sample == 10
-    sim.run(until=0.1)
+    with pytest.raises(ValueError, match="before the time now"):
+        sim.run(until=0.1)
     assert sim.sample == 10
     sim.run(until=1e9)  # past the end: to the end
     assert sim.finished and sim.sample == 1200

@@ -137,7 +137,7 @@ bool outputsAreSafe(const RunArguments& args, const scenarios::ScenarioDef& scen
     outputs.push_back({fs::path(outDir) / file, "--out", false, true});
   }
   if (!args.framesDir.empty()) outputs.push_back({args.framesDir, "--frames", true, args.overwrite});
-  if (!args.videoFile.empty()) outputs.push_back({args.videoFile, "--video", false, args.overwrite});
+  if (!args.videoFile.empty()) outputs.push_back({args.videoFile, "--video", false, args.overwrite, "ftyp"});
   std::vector<std::string> inputs{scenario.sourcePath};
   inputs.insert(inputs.end(), scenario.profiles.begin(), scenario.profiles.end());
   const std::string problem = scenarios::checkOutputTargets(outputs, inputs);

@@ -199,4 +199,21 @@ bool writeFileAtomically(const fs::path& target, std::string_view content, std::
   return file.commit(error);
 }
 
+std::FILE* openLog(const fs::path& path, bool truncate, std::string& error) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC | (truncate ? O_TRUNC : O_APPEND), 0644);
+  struct stat info{};
+  if (fd < 0 || ::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    error = "cannot write " + path.string() + ": " +
+            (fd < 0 ? std::strerror(errno) : "it is not a regular file");
+    if (fd >= 0) ::close(fd);
+    return nullptr;
+  }
+  std::FILE* file = ::fdopen(fd, "ab");
+  if (!file) {
+    error = "cannot write " + path.string() + ": " + std::strerror(errno);
+    ::close(fd);
+  }
+  return file;
+}
+
 }  // namespace formsim::scenarios

@@ -4,6 +4,8 @@
 
 #include <sys/stat.h>
 
+#include <fstream>
+
 namespace formsim::scenarios {
 
 namespace fs = std::filesystem;
@@ -39,6 +41,15 @@ std::string checkExisting(const OutputTarget& t) {
   if (::lstat(t.path.c_str(), &info) != 0) return {};
   if (!t.folder) {
     if (std::string problem = nonRegularTarget(t.path); !problem.empty()) return t.flag + ": " + problem;
+    if (t.replaces && !t.signature.empty() && !S_ISLNK(info.st_mode)) {
+      char head[8] = {};
+      std::ifstream in(t.path, std::ios::binary);
+      in.read(head, sizeof head);
+      if (in.gcount() < 8 || std::string_view(head + 4, 4) != t.signature) {
+        return named(t) + " is not a file formsim wrote (no " + t.signature +
+               " header): --overwrite replaces only those";
+      }
+    }
     return {};
   }
   if (!S_ISDIR(info.st_mode)) return named(t) + " exists and is not a folder: formsim replaces only a frames folder it wrote";
@@ -55,13 +66,13 @@ std::string checkExisting(const OutputTarget& t) {
 std::string checkOutputTargets(const std::vector<OutputTarget>& outputs, const std::vector<std::string>& inputs) {
   for (std::size_t a = 0; a < outputs.size(); ++a) {
     const OutputTarget& t = outputs[a];
-    if (std::string problem = checkExisting(t); !problem.empty()) return problem;
     const fs::path here = resolved(t.path);
     for (const std::string& input : inputs) {
       if (sameFile(t.path, input) || (t.folder && within(resolved(input), here))) {
         return named(t) + (t.folder ? " holds " : " is ") + input + ", an input of the run: it would be destroyed";
       }
     }
+    if (std::string problem = checkExisting(t); !problem.empty()) return problem;
     for (std::size_t b = 0; b < outputs.size(); ++b) {
       if (a == b) continue;
       const fs::path there = resolved(outputs[b].path);

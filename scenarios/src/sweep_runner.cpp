@@ -34,11 +34,8 @@ bool readWhole(const fs::path& path, std::string& out) {
 }
 
 bool appendLine(const fs::path& path, const std::string& line, std::string& error) {
-  std::FILE* file = std::fopen(path.c_str(), "ab");
-  if (!file) {
-    error = "cannot write " + path.string() + ": " + std::strerror(errno);
-    return false;
-  }
+  std::FILE* file = openLog(path, false, error);
+  if (!file) return false;
   const bool written = std::fwrite(line.data(), 1, line.size(), file) == line.size();
   if (std::fclose(file) != 0 || !written) {
     error = "writing " + path.string() + " failed";
@@ -209,11 +206,8 @@ bool loadTodo(const SweepDef& sweep, const SweepRunOptions& options, const Resum
 bool runTodo(const SweepDef& sweep, const SweepRunOptions& options, const std::vector<Todo>& todo,
              const std::vector<std::string>& header, std::size_t expectations, bool writeHeader, SweepRunReport& out) {
   const fs::path resultsPath = fs::path(options.outDir) / "results.csv";
-  std::FILE* results = std::fopen(resultsPath.c_str(), writeHeader ? "wb" : "ab");
-  if (!results) {
-    out.error = "cannot write " + resultsPath.string() + ": " + std::strerror(errno);
-    return false;
-  }
+  std::FILE* results = openLog(resultsPath, writeHeader, out.error);
+  if (!results) return false;
   bool writeFailed = false;
   auto append = [&](const std::string& line) {
     writeFailed |= std::fwrite(line.data(), 1, line.size(), results) != line.size() || std::fflush(results) != 0;

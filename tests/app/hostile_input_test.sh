@@ -230,6 +230,11 @@ check "13 said" has "is not a frames folder formsim wrote"
 check "13 video over the scenario" expect_code 2 "$formsim" run "$work/keep/in.toml" --duration 0.2 --out "$work/keep/o" --video "$work/keep/in.toml" --overwrite
 check "13 scenario kept" cmp -s "$case1" "$work/keep/in.toml"
 check "13 said input" has "an input of the run"
+echo "my notes" >"$work/keep/notes.mp4"
+check "13 video over a file formsim did not write" expect_code 2 "$formsim" run "$case1" --duration 0.2 --out "$work/keep/o" --video "$work/keep/notes.mp4" --overwrite
+check "13 that file kept" test "$(cat "$work/keep/notes.mp4")" = "my notes"
+check "13 said not ours" has "is not a file formsim wrote (no ftyp header)"
+check "13 video formsim wrote: replaced" expect_code 0 "$formsim" run "$case1" --duration 1 --out "$work/vid" --video "$work/vid/run.mp4" --size 64x64 --overwrite --quiet
 check "13 frames = --out's parent" expect_code 2 "$formsim" run "$case1" --duration 0.2 --out "$work/keep/o" --frames "$work/keep"
 check "13 --out at a file: exit 2" expect_code 2 "$formsim" run "$case1" --duration 0.2 --out "$work/keep/src/main.cpp"
 check "13 --out at a file: kept" test "$(cat "$work/keep/src/main.cpp")" = source

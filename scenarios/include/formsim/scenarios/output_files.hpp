@@ -6,6 +6,7 @@
 // renamed over the final name when complete (a symlink there is replaced, not followed).
 
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -52,6 +53,11 @@ class PartialFile {
 /// Writes `content` to `target` whole or not at all through a PartialFile, creating the
 /// directory it is in: the one way formsim writes a file. False with `error` set.
 bool writeFileAtomically(const std::filesystem::path& target, std::string_view content, std::string& error);
+
+/// Opens a file formsim adds lines to as it goes (a sweep's results.csv and accounting),
+/// from its start (`truncate`) or at its end: never through a link, and only a regular
+/// file. Null with `error` set. The caller fcloses it.
+std::FILE* openLog(const std::filesystem::path& path, bool truncate, std::string& error);
 
 /// Why `target` cannot be written: it exists and is a directory, a device, a FIFO or a
 /// socket (which a rename would replace). Empty when it is absent, a file or a link.

@@ -21,6 +21,9 @@ struct OutputTarget {
   std::string flag;        ///< how the command line named it, for messages: "--frames"
   bool folder = false;     ///< a folder replaced whole (frames), not a file
   bool replaces = false;   ///< an existing one is replaced (--overwrite)
+  /// For a file: what bytes 4..7 of one formsim wrote hold ("ftyp": an MP4), so that an
+  /// existing file is replaced only when it is one; empty: any regular file.
+  std::string signature = {};
 };
 
 /// The first reason the outputs cannot be written as asked, or empty. `inputs` are the

@@ -117,7 +117,6 @@ class CommunicationLayer {
   void deliverTable(std::int64_t sample, LinkTable<Message>& table, std::span<const LinkSeam> links,
                     const Seams& seams, int receiver, PayloadChannel& payload);
   std::span<const double> sentPayload(const PayloadChannel& channel, int robot, std::int64_t stamp) const;
-  int robotCount() const { return static_cast<int>(initial_.size()); }
   template <typename Message>
   static LinkTable<Message> makeTable(const Digraph& graph, const std::vector<RobotMessage>& initial);
 

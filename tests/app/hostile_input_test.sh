@@ -213,9 +213,8 @@ done
 long_started() { compgen -G "$work/long/.timeseries.csv.partial-*" >/dev/null; }
 check "12 long sample under way" wait_for 60 long_started
 kill -INT $pid
-stopped=1
-for _ in $(seq 1 250); do kill -0 $pid 2>/dev/null || { stopped=0; break; }; sleep 0.02; done
-check "12 stopped mid-sample (within 5 s; the sample takes 17 s)" test $stopped -eq 0
+exited() { ! kill -0 "$1" 2>/dev/null; }
+check "12 stopped mid-sample (within 5 s; the sample takes 17 s)" wait_for 5 exited $pid
 kill -KILL $pid 2>/dev/null; wait $pid; code=$?
 check "12 interrupted: 130 (got $code)" test $code -eq 130
 check "12 nothing left" test -z "$(ls -A "$work/long" 2>/dev/null)"

@@ -136,6 +136,11 @@ bool checkRows(const fs::path& path, const SweepDef& sweep, const ResultTable& t
 bool readResume(const fs::path& dir, const SweepDef& sweep, const SweepManifest& manifest,
                 const std::vector<std::string>& header, Resume& resume, SweepRunReport& out) {
   const fs::path path = dir / "results.csv";
+  // Resuming cuts a torn last line and appends: through a link planted there, that would
+  // change the file it points at.
+  std::error_code linkCheck;
+  if (fs::is_symlink(path, linkCheck) || !nonRegularTarget(path).empty())
+    return refuse(out, path.string() + " is a link or a special file, not results a sweep wrote; write to another --out");
   std::string text;
   if (!fs::exists(path) || !readWhole(path, text) || text.empty()) return true;
   ResultTable table;

@@ -53,6 +53,17 @@ check "resumed summary counts all runs" grep -q "1 now): $passed passed, $((40 -
 check "40 rows again" test "$(rows "$work/full/results.csv")" -eq 40
 check "the same rows" cmp -s <(sort "$work/before.csv") <(sort "$work/full/results.csv")
 
+# A link planted at results.csv is refused, and what it points at is left as it was (a resume
+# cuts a torn line and appends, which through the link would change that file).
+mkdir -p "$work/linked"
+cp "$work/full/sweep.json" "$work/linked/"
+head -c $((size - 20)) "$work/before.csv" >"$work/precious.csv"
+cp "$work/precious.csv" "$work/precious.orig"
+ln -s "$work/precious.csv" "$work/linked/results.csv"
+check "a link at results.csv refused" expect_code 2 "$formsim" sweep "$sweep" --out "$work/linked" --jobs 2 --quiet
+check "a link at results.csv: said" grep -q "is a link or a special file, not results a sweep wrote" "$work/err"
+check "its target untouched" cmp -s "$work/precious.csv" "$work/precious.orig"
+
 # A folder holds one sweep: the same axes and seeds with another name and set are refused,
 # and so is --set; nothing is written.
 sed -e '0,/^name = .*/s//name = "another"/' -e "s|^scenario = .*|scenario = \"$project/scenarios/sweeps/two_leaders_comm.toml\"\nset = [\"control.k=0.4\"]|" \

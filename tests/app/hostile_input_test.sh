@@ -159,12 +159,14 @@ check "9 check into stale partials" expect_code 0 "$formsim" check "$case1" --se
 check "9 check removed them" test -z "$(ls -A "$work/checked/paper-case1/seed-1" | grep partial)"
 check "9 check said" has "formsim check: removed .*seed-1/.summary.json.partial-Kk9876, left by a run that was killed"
 touch "$work/live/.events.jsonl.partial-LiVe12"
-# The holder keeps the lock until the check removes its marker file.
-flock "$work/live/.events.jsonl.partial-LiVe12" bash -c 'touch "$1"; while [ -e "$1" ]; do sleep 0.02; done' _ "$work/live-held" & holder=$!
+# The holder keeps the lock until the check writes a line to its FIFO: it blocks reading it,
+# and says it holds the lock by its marker file.
+mkfifo "$work/live-release"
+flock "$work/live/.events.jsonl.partial-LiVe12" bash -c 'touch "$1"; read -r _ <"$2"' _ "$work/live-held" "$work/live-release" & holder=$!
 check "9 live partial locked" wait_for 30 test -e "$work/live-held"
 check "9 run beside a live run" expect_code 0 "$formsim" run "$case1" --duration 1 --out "$work/live" --quiet
 check "9 live partial kept" test -e "$work/live/.events.jsonl.partial-LiVe12"
-rm -f "$work/live-held"; wait $holder 2>/dev/null
+timeout 30 bash -c 'echo release >"$1"' _ "$work/live-release"; wait $holder 2>/dev/null  # bounded: a dead holder reads nothing
 check "9 earlier outputs" expect_code 0 "$formsim" run "$case1" --out "$work/other" --quiet
 "$formsim" run "$grid" --duration 600 --set limits.max_steps=100000000 --out "$work/other" >"$work/out" 2>"$work/err" & pid=$!
 # The interruption has to come once the run is under way, so wait for its first partial

@@ -79,7 +79,7 @@ std::vector<double> finalPoses(const std::string& file, std::vector<std::string>
 // moved past the end. A fault on the estimation graph alone (delay_large,
 // dropout_breaks_tree), which leader_follower does not use, changes nothing: that is its
 // meaning for this scheme.
-TEST(SchemeLoader, EveryShippedFaultActsOnLeaderFollower) {
+TEST(SchemeLoader, EveryShippedFaultActsOnLeaderFollowerThroughTheGraphItUses) {
   const std::map<std::string, bool> changes{
       {"bursty_loss", true},        {"byzantine_leader", true},  {"delay_large", false},
       {"delay_small", true},        {"dropout_breaks_tree", false}, {"leader_loss_single", true},

@@ -32,7 +32,7 @@ using SchemeFactory = std::function<std::shared_ptr<const Scheme>(const SchemePa
 
 struct SchemeEntry {
   std::string name;
-  std::string summary;  ///< one line, for `formsim schemes` and messages
+  std::string summary;  ///< one line saying what it does, for a program's own listing
   std::vector<SchemeParam> params;
   SchemeFactory make;
 };
